@@ -1,0 +1,39 @@
+"""Small helpers shared by the mechanism modules."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["wrap", "pick_branch", "BRANCH_TOL"]
+
+#: two candidate inputs reproduce the requested output when their forward error is below this [rad]
+BRANCH_TOL = 1e-7
+
+
+def wrap(x):
+    """Wrap angles [rad] to [-pi, pi)."""
+    return (x + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def pick_branch(candidates, forward_error, offset):
+    """Choose, elementwise, the candidate input angle that solves the inverse problem.
+
+    A loop-closure inverse ``atan2 +- arccos`` has two candidates; for a crank that can turn
+    further than its working stroke both may even map to the requested output. We keep the
+    candidates whose forward solution reproduces the output (error below :data:`BRANCH_TOL`) and,
+    among those, the one nearest the actuator's zero (the working stroke). Returns the actuator
+    angle ``wrap(candidate - offset)``.
+    """
+    best_a, best_key = None, None
+    for th in candidates:
+        a = wrap(th - offset)
+        err = forward_error(th)
+        key = np.where(err < BRANCH_TOL, np.abs(a), 1e3 + err)
+        key = np.where(np.isnan(key), np.inf, key)
+        if best_a is None:
+            best_a, best_key = a, key
+        else:
+            take = key < best_key
+            best_a = np.where(take, a, best_a)
+            best_key = np.where(take, key, best_key)
+    return best_a

@@ -1,0 +1,168 @@
+r"""Spatial spherical four-bar of the finger MCP joint (paper Eqs. 8-13, sign problems resolved).
+
+Geometry (all vectors are unit directions from the spherical centre ``O``)
+-------------------------------------------------------------------------
+Frame: the finger base frame, palm-fixed, origin at ``O``; ``+z`` distal along the finger in the
+open pose, ``+x`` palmar (the direction flexion moves the finger), ``+y = z x x`` radial.
+
+* The motor turns a crank about the palm-fixed axis ``u_m``; its pin ``A`` lies on a cone of
+  half-angle ``a`` about ``u_m``::
+
+      A(psi) = cos(a) u_m + sin(a) (cos(psi) e1 + sin(psi) e2),  e1 = unit(u_m x y), e2 = u_m x e1
+
+* The proximal phalanx carries the pin ``B``; the MCP is abduction ``phi`` about ``-x``
+  (positive = radial) followed by flexion ``theta`` about the carried ``+y``::
+
+      B(theta, phi) = R_x(-phi) R_y(theta) b0
+
+* The coupler keeps the arc ``AB`` fixed, the paper's "fixed spatial angle" (Eq. 10)::
+
+      g = A(psi) . B(theta, phi) - cos(c) = 0
+
+Why not the printed equations: with ``OA = -l_a(cos a sin psi, cos a cos psi, sin a)`` and
+``alpha > 0``, Eq. (11) at ``phi = 0`` reads ``cos psi cos theta - tan alpha sin theta = 1``,
+whose left side is below 1 for every ``theta > 0``: the printed model cannot flex. Its abduction
+also turns about the motor axis, which couples the two motions to first order. We keep the
+paper's structure (crank on a cone, constant coupler angle, closed-form ``atan2 +- arccos``
+solution in both directions) and place the axes so that flexion is positive and abduction
+barely moves it: the crank cone is narrow and centred near the abduction axis, so ``B``'s
+rotation about ``x`` hardly changes the arc ``AB``. Setting ``u_m = z``-like paper vectors
+with the sign of ``OA_z`` flipped reproduces the corrected Eq. (12) (see the tests).
+
+Solving ``g`` in ``theta`` (forward) or ``psi`` (inverse) is ``P cos t + Q sin t = S`` in each
+case, so ``t = atan2(Q, P) + branch * arccos(S / hypot(P, Q))``. The coupler arc ``c`` is derived
+so that the open pose (``psi = psi0``, ``phi = 0``) has ``theta = 0``, and each branch is the one
+through that pose.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dexgrasp.kinematics._common import wrap
+
+__all__ = ["SphericalFourBar"]
+
+_Y = np.array([0.0, 1.0, 0.0])
+
+
+def _unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def _rx(phi, v):
+    """``R_x(phi) @ v`` for broadcastable ``phi`` (...,) and ``v`` (..., 3)."""
+    c, s = np.cos(phi), np.sin(phi)
+    return np.stack([v[..., 0] * np.ones_like(c), c * v[..., 1] - s * v[..., 2],
+                     s * v[..., 1] + c * v[..., 2]], axis=-1)
+
+
+@dataclass(frozen=True)
+class SphericalFourBar:
+    """Spherical MCP flexion linkage; angles in [rad], directions dimensionless."""
+
+    motor_axis: tuple[float, float, float]
+    crank_cone: float
+    crank_rest: float
+    b0: tuple[float, float, float]
+    stroke: float
+    name: str = "spherical_fourbar"
+    _c: dict = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        um = _unit(self.motor_axis)
+        e1 = _unit(np.cross(um, _Y))
+        e2 = np.cross(um, e1)
+        b0 = _unit(self.b0)
+        b_par = (b0 @ _Y) * _Y
+        b_perp = b0 - b_par
+        b_x = np.cross(_Y, b0)
+        A0 = self._crank(np.float64(self.crank_rest), um, e1, e2)
+        cos_c = float(A0 @ b0)
+        c = dict(um=um, e1=e1, e2=e2, b0=b0, b_par=b_par, b_perp=b_perp, b_x=b_x, cos_c=cos_c,
+                 ca=np.cos(self.crank_cone), sa=np.sin(self.crank_cone))
+        object.__setattr__(self, "_c", c)
+        # branch of the forward solution through the open pose (theta = 0)
+        for br in (1, -1):
+            c["fbranch"] = br
+            if abs(float(self.flexion(0.0, 0.0))) < 1e-9:
+                break
+        else:  # pragma: no cover - geometry error
+            raise ValueError(f"{self.name}: open pose is not an assembly of the linkage")
+        for br in (1, -1):
+            c["ibranch"] = br
+            if abs(float(self.actuator(0.0, 0.0))) < 1e-9:
+                break
+
+    @property
+    def coupler_arc(self) -> float:
+        """Derived coupler arc ``c`` [rad]."""
+        return float(np.arccos(self._c["cos_c"]))
+
+    def _crank(self, psi, um=None, e1=None, e2=None):
+        c = getattr(self, "_c", None)
+        um = c["um"] if um is None else um
+        e1 = c["e1"] if e1 is None else e1
+        e2 = c["e2"] if e2 is None else e2
+        ca, sa = np.cos(self.crank_cone), np.sin(self.crank_cone)
+        cp, sp = np.cos(psi)[..., None], np.sin(psi)[..., None]
+        return ca * um + sa * (cp * e1 + sp * e2)
+
+    def pin_b(self, theta, phi):
+        """``B(theta, phi)``, shape ``(..., 3)``."""
+        c = self._c
+        theta = np.asarray(theta, dtype=float)[..., None]
+        v = c["b_par"] + np.cos(theta) * c["b_perp"] + np.sin(theta) * c["b_x"]
+        return _rx(-np.asarray(phi, dtype=float), v)
+
+    def flexion(self, a, phi):
+        """Forward: actuator angle ``a`` and abduction ``phi`` [rad] -> MCP flexion [rad]."""
+        c = self._c
+        psi = self.crank_rest + np.asarray(a, dtype=float)
+        phi = np.asarray(phi, dtype=float)
+        A = self._crank(psi)
+        Ap = _rx(phi, A)  # R_x(-phi)^T A
+        S = c["cos_c"] - Ap @ c["b_par"]
+        P = Ap @ c["b_perp"]
+        Q = Ap @ c["b_x"]
+        with np.errstate(invalid="ignore"):
+            t = np.arctan2(Q, P) + c["fbranch"] * np.arccos(S / np.hypot(P, Q))
+        return wrap(t)
+
+    def actuator(self, theta, phi):
+        """Inverse: flexion ``theta`` and abduction ``phi`` [rad] -> actuator angle [rad]."""
+        c = self._c
+        B = self.pin_b(theta, phi)
+        S = c["cos_c"] - c["ca"] * (B @ c["um"])
+        P = c["sa"] * (B @ c["e1"])
+        Q = c["sa"] * (B @ c["e2"])
+        with np.errstate(invalid="ignore"):
+            psi = np.arctan2(Q, P) + c["ibranch"] * np.arccos(S / np.hypot(P, Q))
+        return wrap(psi - self.crank_rest)
+
+    def residual(self, a, theta, phi):
+        """Closure residual ``A.B - cos c`` (dimensionless, zero on the mechanism)."""
+        A = self._crank(self.crank_rest + np.asarray(a, dtype=float))
+        return np.sum(A * self.pin_b(theta, phi), axis=-1) - self._c["cos_c"]
+
+    def ratios(self, a, phi):
+        """``(dtheta/da, dtheta/dphi)`` [rad/rad] at the assembled pose, analytic."""
+        c = self._c
+        a = np.asarray(a, dtype=float)
+        phi = np.asarray(phi, dtype=float)
+        theta = self.flexion(a, phi)
+        psi = self.crank_rest + a
+        A = self._crank(psi)
+        cp, sp = np.cos(psi)[..., None], np.sin(psi)[..., None]
+        A_psi = c["sa"] * (-sp * c["e1"] + cp * c["e2"])
+        th = theta[..., None]
+        B = _rx(-phi, c["b_par"] + np.cos(th) * c["b_perp"] + np.sin(th) * c["b_x"])
+        B_t = _rx(-phi, -np.sin(th) * c["b_perp"] + np.cos(th) * c["b_x"])
+        g_psi = np.sum(A_psi * B, axis=-1)
+        g_t = np.sum(A * B_t, axis=-1)
+        g_phi = -np.sum(A * np.cross(np.array([1.0, 0.0, 0.0]), B), axis=-1)
+        return -g_psi / g_t, -g_phi / g_t
+
