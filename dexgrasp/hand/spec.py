@@ -310,7 +310,7 @@ def _parse(loc: Located) -> HandSpec:
 
     r.only_keys(("cost",), ("items", "paper_total_usd"))
     items = []
-    for i, it in enumerate(r.get(("cost", "items"), list)):
+    for i in range(len(r.get(("cost", "items"), list))):
         base = ("cost", "items", i)
         r.only_keys(base, ("item", "unit_usd", "number"))
         num = r.get(base + ("number",), int, allow_none=True)

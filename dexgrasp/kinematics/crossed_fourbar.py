@@ -73,16 +73,30 @@ class CrossedFourBar:
 
     # ---- absolute-angle solution (paper Eqs. 2-7) ---------------------------------------
     def _outputs_abs(self, theta_m):
-        lm, lp, ld, lj = self.l_m, self.l_p, self.l_d, self.l_j
-        c, s = _e(theta_m)
-        C = 0.5 * (lm * lm + lp * lp + ld * ld - lj * lj)
-        R = np.sqrt(lp * lp + lm * lm + 2.0 * lm * lp * s)
-        varphi = np.arctan2(lp + lm * s, lm * c)
+        """``(theta_p, theta_d)`` [rad] for crank angles ``theta_m``; NaN where it cannot close.
+
+        Eq. (6) written without the ``arccos``: with ``cos(beta) = k`` the right side of Eq. (5)
+        over ``l_d R`` and ``sin(beta) = branch * sqrt(1 - k^2)``, ``theta_d = varphi + beta`` is
+        composed from sines and cosines and then one ``atan2`` (same value, fewer
+        transcendental calls; this is the hot path of the whole-hand map).
+        """
+        lm, lp, ld = self.l_m, self.l_p, self.l_d
+        c, s = np.cos(theta_m), np.sin(theta_m)
+        u = lp + lm * s          # R sin(varphi)
+        v = lm * c               # R cos(varphi)
+        R = np.sqrt(u * u + v * v)
+        k = (-lm * lp * s - self._C) / (ld * R)
         with np.errstate(invalid="ignore"):
-            theta_d = varphi + self.branch * np.arccos((-lm * lp * s - C) / (ld * R))
-        cd, sd = _e(theta_d)
-        theta_p = np.arctan2(lp + lm * s + ld * sd, lm * c + ld * cd)
+            sb = self.branch * np.sqrt(1.0 - k * k)
+        cd = (v * k - u * sb) / R
+        sd = (u * k + v * sb) / R
+        theta_d = np.arctan2(sd, cd)
+        theta_p = np.arctan2(u + ld * sd, v + ld * cd)
         return theta_p, theta_d
+
+    @property
+    def _C(self) -> float:
+        return 0.5 * (self.l_m ** 2 + self.l_p ** 2 + self.l_d ** 2 - self.l_j ** 2)
 
     # ---- public API in actuator / joint coordinates ---------------------------------------
     def forward(self, a):

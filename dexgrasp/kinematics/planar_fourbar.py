@@ -52,21 +52,33 @@ class PlanarFourBar:
         object.__setattr__(self, "_ref", float(tb0))
 
     def _theta_b(self, ts):
+        return np.arctan2(*self._sc_b(ts))
+
+    def _sc_b(self, ts):
+        """``(sin, cos)`` of ``theta_b`` for servo angles ``ts`` (Eq. 15 solved without arccos:
+        ``theta_b = varphi + beta``, ``cos(beta) = k``, ``sin(beta) = branch*sqrt(1-k^2)``)."""
         ls, lc, lb, xb, yb = self.l_s, self.l_c, self.l_b, self.x_b, self.y_b
         cs, ss = np.cos(ts), np.sin(ts)
         C = 0.5 * (xb * xb + yb * yb + ls * ls + lb * lb - lc * lc)
         wx, wy = xb - ls * cs, yb - ls * ss
-        R = np.hypot(wx, wy)
+        R = np.sqrt(wx * wx + wy * wy)
+        k = (C - xb * ls * cs - yb * ls * ss) / (lb * R)
         with np.errstate(invalid="ignore"):
-            # vector l_b e(theta_b) points from the coupler joint to the pivot; the paper's
-            # Eq. 15 is written for it directly
-            return np.arctan2(wy, wx) + self.branch * np.arccos(
-                (C - xb * ls * cs - yb * ls * ss) / (lb * R))
+            sb = self.branch * np.sqrt(1.0 - k * k)
+        return (wy * k + wx * sb) / R, (wx * k - wy * sb) / R
 
     def forward(self, a):
         """Servo angle ``a`` [rad] -> abduction [rad]."""
         tb = self._theta_b(self.theta_s0 + np.asarray(a, dtype=float))
         return self.sign * wrap(tb - self._ref)
+
+    def forward_cs(self, a):
+        """``(q, cos q, sin q)`` for servo angles ``a`` [rad]; the cosines come for free."""
+        sb, cb = self._sc_b(self.theta_s0 + np.asarray(a, dtype=float))
+        c0, s0 = np.cos(self._ref), np.sin(self._ref)
+        cq = cb * c0 + sb * s0
+        sq = self.sign * (sb * c0 - cb * s0)
+        return np.arctan2(sq, cq), cq, sq
 
     def inverse(self, q):
         """Abduction ``q`` [rad] -> servo angle [rad] (same assembly mode)."""

@@ -82,8 +82,9 @@ class SphericalFourBar:
         b_x = np.cross(_Y, b0)
         A0 = self._crank(np.float64(self.crank_rest), um, e1, e2)
         cos_c = float(A0 @ b0)
+        ca, sa = np.cos(self.crank_cone), np.sin(self.crank_cone)
         c = dict(um=um, e1=e1, e2=e2, b0=b0, b_par=b_par, b_perp=b_perp, b_x=b_x, cos_c=cos_c,
-                 ca=np.cos(self.crank_cone), sa=np.sin(self.crank_cone))
+                 ca=ca, sa=sa, k0=ca * um, k1=sa * e1, k2=sa * e2)
         object.__setattr__(self, "_c", c)
         # branch of the forward solution through the open pose (theta = 0)
         for br in (1, -1):
@@ -120,17 +121,33 @@ class SphericalFourBar:
 
     def flexion(self, a, phi):
         """Forward: actuator angle ``a`` and abduction ``phi`` [rad] -> MCP flexion [rad]."""
+        phi = np.asarray(phi, dtype=float)
+        return self.flexion_cs(a, np.cos(phi), np.sin(phi))
+
+    def flexion_cs(self, a, cphi, sphi):
+        """:meth:`flexion` from ``cos(phi)``, ``sin(phi)``; written in components (hot path).
+
+        ``A' = R_x(phi) A``; ``P cos(t) + Q sin(t) = S`` with ``P = A'.b_perp``, ``Q = A'.b_x``,
+        ``S = cos(c) - A'.b_par``; ``t = atan2(Q, P) + branch * arccos(S / r)`` is composed from
+        sines and cosines and one ``atan2``.
+        """
         c = self._c
         psi = self.crank_rest + np.asarray(a, dtype=float)
-        phi = np.asarray(phi, dtype=float)
-        A = self._crank(psi)
-        Ap = _rx(phi, A)  # R_x(-phi)^T A
-        S = c["cos_c"] - Ap @ c["b_par"]
-        P = Ap @ c["b_perp"]
-        Q = Ap @ c["b_x"]
+        cp, sp = np.cos(psi), np.sin(psi)
+        k0, k1, k2 = c["k0"], c["k1"], c["k2"]
+        ax = k0[0] + cp * k1[0] + sp * k2[0]
+        ay = k0[1] + cp * k1[1] + sp * k2[1]
+        az = k0[2] + cp * k1[2] + sp * k2[2]
+        apy = cphi * ay - sphi * az
+        apz = sphi * ay + cphi * az
+        bp, bx = c["b_perp"], c["b_x"]
+        S = c["cos_c"] - apy * c["b0"][1]
+        P = ax * bp[0] + apy * bp[1] + apz * bp[2]
+        Q = ax * bx[0] + apy * bx[1] + apz * bx[2]
+        r2 = P * P + Q * Q
         with np.errstate(invalid="ignore"):
-            t = np.arctan2(Q, P) + c["fbranch"] * np.arccos(S / np.hypot(P, Q))
-        return wrap(t)
+            sb = c["fbranch"] * np.sqrt(r2 - S * S)   # r sin(beta)
+        return np.arctan2(Q * S + P * sb, P * S - Q * sb)
 
     def actuator(self, theta, phi):
         """Inverse: flexion ``theta`` and abduction ``phi`` [rad] -> actuator angle [rad]."""

@@ -1,0 +1,43 @@
+# dexgrasp: `make demo` and `make test` set everything up themselves (Python 3.11 + pip).
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+DEX    := $(VENV)/bin/dexgrasp
+STAMP  := $(VENV)/.installed-stamp
+OUT    ?= out/demo
+WORKERS ?= 2
+
+.PHONY: demo test test-all bench lint clean setup
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	@touch $(STAMP)
+
+demo: $(STAMP)
+	@mkdir -p $(OUT)
+	$(DEX) hand info | tee $(OUT)/hand_info.txt
+	$(DEX) hand rom | tee $(OUT)/rom.txt
+	$(DEX) hand linkages --plot $(OUT)/linkages.png | tee $(OUT)/linkages.txt
+	$(DEX) hand kapandji | tee $(OUT)/kapandji.txt
+	$(DEX) hand workspace --samples 20000 --seed 0 -o $(OUT)/workspace > $(OUT)/workspace.txt
+	$(DEX) hand render --view iso -o $(OUT)/open_hand.png
+	$(DEX) hand export --format urdf -o $(OUT)/urdf
+	@echo "demo outputs written to $(OUT)/ (workspace plots in $(OUT)/workspace/)"
+
+test: $(STAMP)
+	$(PY) -m pytest -n $(WORKERS) -q
+
+test-all: $(STAMP)
+	$(PY) -m pytest -n $(WORKERS) -q -m ""
+
+bench: $(STAMP)
+	$(PY) benchmarks/bench_kinematics.py
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check dexgrasp tests benchmarks
+
+clean:
+	rm -rf $(VENV) out .pytest_cache .hypothesis

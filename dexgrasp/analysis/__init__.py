@@ -1,0 +1,1 @@
+"""Analyses a user runs on the hand model (RoM, workspace, Kapandji, linkages)."""

@@ -1,0 +1,248 @@
+"""The ``dexgrasp`` command line: thin click commands that parse, call one function, print.
+
+Input errors (a bad file, name or range) print one line ``error: ...`` and exit with code 2;
+see :mod:`dexgrasp.errors`.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+import click
+import numpy as np
+
+from dexgrasp.errors import InputError
+
+__all__ = ["main", "cli"]
+
+
+def _dump(obj) -> str:
+    return json.dumps(obj, indent=2, default=lambda o: o.tolist() if hasattr(o, "tolist") else
+                      str(o))
+
+
+def _kin(ctx):
+    from dexgrasp.hand.spec import HandSpec
+    from dexgrasp.kinematics import HandKinematics
+    path = ctx.obj.get("spec") if ctx.obj else None
+    spec = HandSpec.load(path) if path else HandSpec.default()
+    return HandKinematics(spec)
+
+
+def fmt(v) -> str:
+    """A number or a [lo, hi] range, compactly."""
+    return f"{v[0]:g}-{v[1]:g}" if isinstance(v, list) else f"{v:g}"
+
+
+def _parse_assignments(values, what="NAME=DEG") -> dict[str, float]:
+    out = {}
+    for v in values:
+        name, sep, num = v.partition("=")
+        try:
+            if not sep:
+                raise ValueError
+            out[name.strip()] = float(num)
+        except ValueError:
+            raise click.BadParameter(f"'{v}' is not {what}") from None
+    return out
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="dexgrasp")
+def cli():
+    """dexgrasp: simulation-first grasp planner and experiment runner for the DexLink Hand."""
+
+
+# ---- dexgrasp hand ... --------------------------------------------------------------------
+@cli.group()
+@click.option("--spec", type=click.Path(dir_okay=False), default=None,
+              help="Hand description YAML (default: the built-in DexLink hand).")
+@click.pass_context
+def hand(ctx, spec):
+    """Inspect, export and analyse the hand model."""
+    ctx.ensure_object(dict)
+    ctx.obj["spec"] = spec
+
+
+@hand.command("info")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.pass_context
+def hand_info(ctx, as_json):
+    """Actuators, joints, dimensions, mass and cost (paper Table II)."""
+    from dexgrasp.hand.info import hand_info as build
+    info = build(_kin(ctx))
+    if as_json:
+        click.echo(_dump(info))
+        return
+    from dexgrasp.hand.info import format_info
+    click.echo(format_info(info))
+
+
+@hand.command("rom")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.pass_context
+def hand_rom(ctx, as_json):
+    """Range of motion derived from the actuator limits (paper Table III)."""
+    from dexgrasp.analysis.rom import ROM_TOLERANCE_DEG, rom_table, rom_totals
+    rows = rom_table(_kin(ctx))
+    if as_json:
+        click.echo(_dump([r.to_dict() for r in rows]))
+        return
+    click.echo(f"{'joint':18s} {'model':>7s} {'paper':>9s} {'human':>9s}  within "
+               f"{ROM_TOLERANCE_DEG:g} deg")
+    for r in rows:
+        click.echo(f"{r.joint:18s} {r.model_deg:7.1f} {fmt(r.paper_deg):>9s} "
+                   f"{fmt(r.human_deg):>9s}  {'yes' if r.within_tolerance else 'NO'}")
+    for t in rom_totals(rows):
+        click.echo(f"{'total ' + t['digit']:18s} {t['model_deg']:7.1f} {fmt(t['paper_deg']):>9s} "
+                   f"{fmt(t['human_deg']):>9s}")
+
+
+@hand.command("linkages")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.option("--plot", type=click.Path(dir_okay=False), default=None,
+              help="Also write joint-vs-actuator curves to this PNG.")
+@click.pass_context
+def hand_linkages(ctx, as_json, plot):
+    """Mechanism figures: ranges, closure residuals, transmission ratios, MCP decoupling."""
+    from dexgrasp.analysis.linkages import linkage_report, plot_linkages
+    kin = _kin(ctx)
+    rep = linkage_report(kin)
+    if plot:
+        rep["plot"] = str(plot_linkages(kin, plot))
+    if as_json:
+        click.echo(_dump(rep))
+        return
+    for mech, figs in rep.items():
+        if mech == "plot":
+            click.echo(f"plot: {figs}")
+            continue
+        click.echo(mech)
+        for k, v in figs.items():
+            click.echo(f"  {k:40s} {v if not isinstance(v, float) else f'{v:.6g}'}")
+
+
+@hand.command("export")
+@click.option("--format", "fmt", type=click.Choice(["urdf"]), default="urdf", show_default=True)
+@click.option("-o", "--out", "out_dir", type=click.Path(file_okay=False), required=True,
+              help="Output directory (created).")
+@click.pass_context
+def hand_export(ctx, fmt, out_dir):
+    """Write a self-contained hand model (URDF + meshes)."""
+    from dexgrasp.hand.urdf import write_urdf
+    path = write_urdf(_kin(ctx).spec, out_dir)
+    click.echo(str(path))
+
+
+@hand.command("render")
+@click.option("--actuators", "-a", multiple=True, metavar="NAME=DEG",
+              help="Actuator angle in degrees; repeat, or give several separated by spaces.")
+@click.option("--view", type=click.Choice(["front", "back", "side", "ulnar", "top", "iso"]),
+              default="iso", show_default=True)
+@click.option("--size", default="640x480", show_default=True, help="Image size WxH in pixels.")
+@click.option("-o", "--out", "out_png", type=click.Path(dir_okay=False), required=True)
+@click.pass_context
+def hand_render(ctx, actuators, view, size, out_png):
+    """Pose the hand in actuator space and render it offscreen (TinyRenderer) to a PNG."""
+    from dexgrasp.sim.render import render_hand
+    values = _parse_assignments([t for a in actuators for t in a.split()])
+    try:
+        w, h = (int(v) for v in size.lower().split("x"))
+    except ValueError:
+        raise click.BadParameter(f"'{size}' is not WxH", param_hint="--size") from None
+    kin = _kin(ctx)
+    kin.actuators_to_joints(kin.actuator_vector(values))  # names and ranges, before any I/O
+    path = render_hand(kin.spec, values, view, out_png, width=w, height=h)
+    click.echo(str(path))
+
+
+@hand.command("workspace")
+@click.option("--samples", default=20000, show_default=True, type=click.IntRange(min=100))
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("-o", "--out", "out_dir", type=click.Path(file_okay=False), required=True)
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.pass_context
+def hand_workspace(ctx, samples, seed, out_dir, as_json):
+    """Sampled fingertip workspaces, hull volumes, thumb opposition volumes and plots."""
+    from dexgrasp.analysis.workspace import run_workspace
+    res = run_workspace(_kin(ctx), samples, seed, out_dir)
+    if as_json:
+        click.echo(_dump(res))
+        return
+    click.echo(_dump(res))
+
+
+@hand.command("kapandji")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--tol-mm", default=5.0, show_default=True, type=click.FloatRange(min=0.1),
+              help="Contact tolerance between thumb pad and target point [mm].")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.pass_context
+def hand_kapandji(ctx, seed, tol_mm, as_json):
+    """Kapandji opposition test done kinematically (score 0-10)."""
+    from dexgrasp.analysis.kapandji import kapandji_test
+    res = kapandji_test(_kin(ctx), seed=seed, tol_mm=tol_mm)
+    d = res.to_dict()
+    if as_json:
+        click.echo(_dump(d))
+        return
+    for loc in d["locations"]:
+        click.echo(f"{loc['index']:2d} {loc['name']:40s} {loc['distance_mm']:7.2f} mm  "
+                   f"{'reached' if loc['reached'] else 'NOT reached'}")
+    click.echo(f"Kapandji score: {d['score']}/10 (tolerance {d['tolerance_mm']:g} mm)")
+
+
+# ---- dexgrasp design ... ------------------------------------------------------------------
+@cli.group()
+def design():
+    """Mechanism synthesis."""
+
+
+@design.command("fit-linkage")
+@click.option("--seed", default=7, show_default=True, type=int)
+@click.option("--l-j-mm", type=click.FloatRange(min=1.0), default=None,
+              help="Proximal phalanx length (default: from the hand spec).")
+@click.option("--spec", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def design_fit_linkage(seed, l_j_mm, spec, as_json):
+    """Fit the crossed four-bar (PIP-DIP) to the human coupling; prints shipped parameters."""
+    from dexgrasp.design.fit_linkage import fit_crossed_fourbar
+    from dexgrasp.hand.spec import HandSpec
+    hs = HandSpec.load(spec) if spec else HandSpec.default()
+    lj = l_j_mm if l_j_mm is not None else hs.finger.lengths[0] * 1e3
+    res = fit_crossed_fourbar(lj, seed=seed).to_dict()
+    shipped = {k: round(v * 1e3, 3) if k.startswith("l_") else v
+               for k, v in hs.crossed_fourbar.items()}
+    res["matches_spec"] = bool(
+        all(abs(res[f"{k}_mm"] - shipped[k]) < 1e-9 for k in ("l_m", "l_p", "l_d", "l_j")) and
+        abs(res["theta_m0_deg"] - np.degrees(hs.crossed_fourbar["theta_m0"])) < 1e-6 and
+        abs(res["stroke_deg"] - np.degrees(hs.crossed_fourbar["stroke"])) < 1e-6 and
+        res["branch"] == hs.crossed_fourbar["branch"])
+    if as_json:
+        click.echo(_dump(res))
+        return
+    for k, v in res.items():
+        click.echo(f"{k:22s} {v if not isinstance(v, float) else f'{v:.6g}'}")
+
+
+def main(argv=None) -> int:
+    """Console entry point; input errors -> one line on stderr and exit code 2."""
+    try:
+        rc = cli.main(args=argv, prog_name="dexgrasp", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("aborted", err=True)
+        return 130
+    except click.ClickException as exc:
+        exc.show()
+        return exc.exit_code
+    except InputError as exc:
+        click.echo(f"error: {exc}", err=True)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        return 130
+    return rc if isinstance(rc, int) else 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,189 @@
+"""Link geometry of the hand: trimesh bodies in each link's frame, masses and inertials.
+
+Every mesh is expressed in its link's frame (see the YAML header of ``dexlink.yaml``), lengths
+in [m]. Bodies are convex hulls of spheres, so they are convex and watertight, and the same mesh
+serves for display and collision:
+
+* ``palm`` -- a rounded box spanning z in [0, palm.length], y in [-width/2, width/2] and
+  x in [-thickness/2 - dorsal_offset, thickness/2 - dorsal_offset], edge radius
+  ``palm.corner_radius``.
+* phalanges -- rounded boxes ``width`` (y) by ``thickness`` (x), centred on the joint axis,
+  from the link's proximal joint (z = 0) to the next joint (z = segment length); the distal
+  phalanx ends in a dome of radius thickness/2 that reaches z = L3 on the digit axis.
+* ``{finger}_knuckle`` -- no geometry (the abduction stage is inside the palm and the
+  proximal phalanx); a small fixed mass, :data:`KNUCKLE_MASS`.
+
+Masses: parts listed in ``spec.link_parts`` (counts x ``spec.masses`` part masses [g]) plus the
+printed structure, mesh volume [cm^3] x ``pla_density_g_cm3`` x ``effective_fill``.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import trimesh
+
+from dexgrasp.errors import SpecError
+from dexgrasp.hand.names import FINGERS, LINK_NAMES, LONG_FINGERS, digit_links
+
+__all__ = ["PHALANX_EDGE_RADIUS", "KNUCKLE_MASS", "KNUCKLE_RADIUS", "SPHERE_SUBDIVISIONS",
+           "link_visual_meshes", "link_collision_meshes", "link_masses", "link_inertials",
+           "hand_dimensions", "geometry_links"]
+
+#: [m] edge rounding of the phalanges ([design]: a printed shell with filleted edges)
+PHALANX_EDGE_RADIUS = 4.0e-3
+#: [kg] mass of each ``{finger}_knuckle`` ([estimate] a printed abduction yoke, about 0.5 g)
+KNUCKLE_MASS = 0.5e-3
+#: [m] radius of the solid sphere used for the knuckle's inertia ([estimate])
+KNUCKLE_RADIUS = 4.0e-3
+#: icosphere subdivisions of the hull spheres (3: 642 vertices per sphere, volume -0.5 %)
+SPHERE_SUBDIVISIONS = 3
+
+_G_PER_KG = 1e3
+_CM3_PER_M3 = 1e6
+
+
+@lru_cache(maxsize=4)
+def _unit_sphere(subdivisions: int) -> np.ndarray:
+    v = np.array(trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0).vertices)
+    v.flags.writeable = False
+    return v
+
+
+def _sphere_points(center, radius: float) -> np.ndarray:
+    """Vertices (n, 3) [m] of an icosphere of ``radius`` [m] around ``center`` [m]."""
+    return _unit_sphere(SPHERE_SUBDIVISIONS) * radius + np.asarray(center, dtype=float)
+
+
+def _hull(points: np.ndarray) -> trimesh.Trimesh:
+    mesh = trimesh.convex.convex_hull(points)
+    if not mesh.is_watertight or mesh.volume <= 0:  # pragma: no cover - qhull guarantees it
+        raise RuntimeError("convex hull of the link geometry is not a closed solid")
+    return mesh
+
+
+def _rounded_box(lo, hi, radius: float) -> trimesh.Trimesh:
+    """Box [lo, hi] (3,) [m] with every edge and corner rounded by ``radius`` [m]."""
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    r = min(radius, *(0.5 * (hi - lo)))
+    a, b = lo + r, hi - r
+    corners = [(x, y, z) for x in (a[0], b[0]) for y in (a[1], b[1]) for z in (a[2], b[2])]
+    return _hull(np.vstack([_sphere_points(c, r) for c in corners]))
+
+
+def _palm(spec) -> trimesh.Trimesh:
+    p = spec.palm
+    x0 = -p.thickness / 2 - p.dorsal_offset
+    return _rounded_box((x0, -p.width / 2, 0.0), (x0 + p.thickness, p.width / 2, p.length),
+                        p.corner_radius)
+
+
+def _phalanx(length: float, width: float, thickness: float, *, tip: bool) -> trimesh.Trimesh:
+    """One phalanx along +z of its link frame, z in [0, length] [m], centred in x and y."""
+    lo = np.array([-thickness / 2, -width / 2, 0.0])
+    hi = np.array([thickness / 2, width / 2, length])
+    if not tip:
+        return _rounded_box(lo, hi, PHALANX_EDGE_RADIUS)
+    r = min(PHALANX_EDGE_RADIUS, thickness / 2, width / 2)
+    rt = min(thickness, width) / 2       # dome radius: the tip is round across the section
+    if length < r + rt:
+        raise SpecError(f"distal segment {length * 1e3:.1f} mm is shorter than its rounded "
+                        f"tip ({(r + rt) * 1e3:.1f} mm)")
+    pts = [_sphere_points((x, y, r), r) for x in (lo[0] + r, hi[0] - r)
+           for y in (lo[1] + r, hi[1] - r)]
+    dy = width / 2 - rt
+    pts += [_sphere_points((0.0, y, length - rt), rt) for y in (-dy, dy)]
+    return _hull(np.vstack(pts))
+
+
+def geometry_links() -> tuple[str, ...]:
+    """Names of the links that carry a mesh: every link except the ``{finger}_knuckle``."""
+    return tuple(n for n in LINK_NAMES if not n.endswith("_knuckle"))
+
+
+def link_visual_meshes(spec) -> dict[str, trimesh.Trimesh]:
+    """``{link name: mesh}`` in the link's frame [m]; knuckles have no mesh."""
+    meshes = {"palm": _palm(spec)}
+    for f in FINGERS:
+        dims = spec.digit(f)
+        for link, length, tip in zip(digit_links(f)[1:], dims.lengths, (False, False, True),
+                                     strict=True):
+            meshes[link] = _phalanx(length, dims.width, dims.thickness, tip=tip)
+    return {n: meshes[n] for n in geometry_links()}
+
+
+def link_collision_meshes(spec) -> dict[str, trimesh.Trimesh]:
+    """``{link name: convex, watertight mesh}`` [m]; the bodies are convex, so these are the
+    visual meshes."""
+    return link_visual_meshes(spec)
+
+
+def _parts_mass_g(spec) -> dict[str, float]:
+    """Mass [g] of the bought parts inside each link, from ``link_parts`` x ``masses``."""
+    out = dict.fromkeys(LINK_NAMES, 0.0)
+    for key, counts in spec.link_parts.items():
+        if key in out:
+            targets = [key]
+        elif key.startswith("finger_") and f"index_{key[7:]}" in out:
+            targets = [f"{f}_{key[7:]}" for f in LONG_FINGERS]
+        else:
+            raise SpecError(f"link_parts: '{key}' is neither a link name nor finger_<segment>",
+                            file=spec.path)
+        grams = sum(n * spec.masses[part] for part, n in counts.items())
+        for t in targets:
+            out[t] += grams
+    return out
+
+
+def _masses_from(spec, meshes) -> dict[str, float]:
+    fill = spec.masses["pla_density_g_cm3"] * spec.masses["effective_fill"]   # [g/cm^3]
+    parts = _parts_mass_g(spec)
+    out = {}
+    for name in LINK_NAMES:
+        if name in meshes:
+            out[name] = (parts[name] + meshes[name].volume * _CM3_PER_M3 * fill) / _G_PER_KG
+        else:
+            out[name] = KNUCKLE_MASS + parts[name] / _G_PER_KG
+    return out
+
+
+def link_masses(spec) -> dict[str, float]:
+    """``{link name: mass [kg]}`` for every link of :data:`LINK_NAMES` (tips are massless)."""
+    return _masses_from(spec, link_collision_meshes(spec))
+
+
+def link_inertials(spec) -> dict[str, tuple[float, np.ndarray, np.ndarray]]:
+    """``{link: (mass [kg], com (3,) [m] in the link frame, inertia (3, 3) [kg m^2] about the
+    com, link-frame axes)}``; a uniform density fills the collision mesh to the link mass.
+    Knuckles: a solid sphere of :data:`KNUCKLE_RADIUS` at the link origin."""
+    meshes = link_collision_meshes(spec)
+    masses = _masses_from(spec, meshes)
+    out = {}
+    for name in LINK_NAMES:
+        m = masses[name]
+        if name in meshes:
+            mesh = meshes[name].copy()
+            mesh.density = m / mesh.volume
+            com, inertia = np.array(mesh.center_mass), np.array(mesh.moment_inertia)
+        else:
+            com, inertia = np.zeros(3), np.eye(3) * 0.4 * m * KNUCKLE_RADIUS ** 2
+        out[name] = (float(m), com, 0.5 * (inertia + inertia.T))
+    return out
+
+
+def hand_dimensions(spec, q=None) -> dict[str, float]:
+    """Axis-aligned extent [m] of the posed link meshes in the palm frame: ``length`` (z),
+    ``width`` (y), ``depth`` (x). ``q`` (20,) joint angles [rad]; default zeros (flat hand).
+    Poses come from :class:`HandChain` (what ``HandKinematics.forward`` evaluates), which
+    skips deriving the joint limits."""
+    from dexgrasp.kinematics.chain import HandChain
+
+    q = np.zeros(20) if q is None else np.asarray(q, dtype=float)
+    poses = HandChain(spec).forward(q)
+    pts = []
+    for name, mesh in link_visual_meshes(spec).items():
+        T = poses[name]
+        pts.append(np.asarray(mesh.vertices) @ T[:3, :3].T + T[:3, 3])
+    ext = np.ptp(np.vstack(pts), axis=0)
+    return {"length": float(ext[2]), "width": float(ext[1]), "depth": float(ext[0])}
