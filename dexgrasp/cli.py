@@ -244,5 +244,11 @@ def main(argv=None) -> int:
     return rc if isinstance(rc, int) else 0
 
 
+from dexgrasp.cli_run import report_cmd, run_group  # noqa: E402
+
+cli.add_command(run_group)
+cli.add_command(report_cmd)
+
+
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())

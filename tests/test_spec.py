@@ -72,8 +72,8 @@ def _line_of(text, needle):
      "finger.widht_mm", "unknown field"),
     ("  proximal_mm: 50.4\n", "  proximal_mm: fifty\n", "finger.proximal_mm", "expected a number"),
     ("  proximal_mm: 50.4\n", "  proximal_mm: -50.4\n", "finger.proximal_mm", "must be > 0"),
-    ("thumb_ip:   {type: dc_motor_worm, motor: phi6_6v, mechanism: worm, min_deg: 0.0, "
-     "max_deg: 80.0}", "thumb_ip:   {type: dc_motor_worm, motor: phi6_6v, mechanism: worm, "
+    ("thumb_ip:   {type: dc_motor_worm, motor: phi6_136, mechanism: worm, min_deg: 0.0, "
+     "max_deg: 80.0}", "thumb_ip:   {type: dc_motor_worm, motor: phi6_136, mechanism: worm, "
      "min_deg: 90.0, max_deg: 80.0}", "actuators.thumb_ip.max_deg", "must exceed"),
     ("  index_abd:  {type: servo,", "  index_abdd:  {type: servo,", "actuators.index_abdd",
      "unknown field"),

@@ -110,6 +110,11 @@ class HandSpec:
     link_parts: dict[str, dict[str, int]]
     cost_items: tuple[CostItem, ...]
     paper_cost_usd: float
+    motors: dict[str, dict[str, float]]
+    driver: dict[str, float]
+    worm: dict[str, float]
+    servo: dict[str, float]
+    controller: dict[str, float]
     raw: Located = field(repr=False, compare=False)
 
     # ---- construction ----------------------------------------------------------------
@@ -120,6 +125,27 @@ class HandSpec:
     @classmethod
     def default(cls) -> HandSpec:
         return _default()
+
+    def with_overrides(self, overrides: dict[str, Any] | None) -> HandSpec:
+        """A new spec with ``{"dotted.path": value}`` set in the YAML data (YAML units), then
+        validated again; an unknown path is a :class:`SpecError` naming it."""
+        if not overrides:
+            return self
+        import copy
+        data = copy.deepcopy(self.raw.data)
+        for dotted, value in overrides.items():
+            node = data
+            keys = str(dotted).split(".")
+            for k in keys[:-1]:
+                if not isinstance(node, dict) or k not in node:
+                    raise SpecError(f"no such hand-spec field '{dotted}'", file="overrides",
+                                    field=str(dotted))
+                node = node[k]
+            if not isinstance(node, dict) or keys[-1] not in node:
+                raise SpecError(f"no such hand-spec field '{dotted}'", file="overrides",
+                                field=str(dotted))
+            node[keys[-1]] = value
+        return _parse(Located(data, self.raw.file, self.raw.lines))
 
     def actuator(self, name: str) -> ActuatorSpec:
         for a in self.actuators:
@@ -205,7 +231,23 @@ class _Reader:
 
 _TOP = ("name", "version", "anthropometry", "palm", "finger", "mounts", "thumb",
         "crossed_fourbar", "spherical_fourbar", "planar_fourbar_finger", "planar_fourbar_thumb",
-        "actuators", "masses", "link_parts", "cost")
+        "actuators", "masses", "link_parts", "cost", "motors", "driver", "worm", "servo",
+        "controller")
+
+# motor-layer sections: every field a positive number, units in the field names
+MOTOR_FIELDS = ("nominal_voltage_v", "resistance_ohm", "torque_constant_nm_per_a",
+                "back_emf_v_s_per_rad", "no_load_current_a", "rotor_inertia_kg_m2", "gear_ratio",
+                "gear_efficiency", "gearbox_torque_limit_nm", "encoder_counts_per_motor_rev")
+SECTION_FIELDS = {
+    "driver": ("supply_voltage_v", "duty_bits", "drop_v", "drop_ohm", "current_limit_a"),
+    "worm": ("wheel_teeth", "module_mm", "worm_pitch_diameter_mm", "pressure_angle_deg",
+             "friction_coefficient", "face_width_mm", "lewis_form_factor",
+             "allowable_bending_stress_mpa"),
+    "servo": ("supply_voltage_v", "stall_torque_nm_at_8v4", "speed_rad_s", "deadband_us",
+              "us_per_deg"),
+    "controller": ("firmware_rate_hz", "kp_duty_per_rad", "ki_duty_per_rad_s",
+                   "kd_duty_s_per_rad", "duty_limit", "duty_limit_phi6", "integral_limit_duty"),
+}
 
 
 def _digit(r: _Reader, key: str, segs: tuple[str, str, str]) -> DigitDims:
@@ -316,6 +358,25 @@ def _parse(loc: Located) -> HandSpec:
         num = r.get(base + ("number",), int, allow_none=True)
         items.append(CostItem(r.get(base + ("item",), str), r.get(base + ("unit_usd",)), num))
 
+    motors = {}
+    for mname in r.get(("motors",), dict):
+        if mname in _PROVENANCE:
+            continue
+        r.only_keys(("motors", mname), MOTOR_FIELDS)
+        motors[mname] = {k: r.positive(("motors", mname, k)) for k in MOTOR_FIELDS}
+    for a, name in zip(actuators, ACTUATOR_NAMES, strict=True):
+        if a.motor is not None and a.motor not in motors:
+            raise r.err(("actuators", name, "motor"), f"unknown motor '{a.motor}'; defined: "
+                        f"{', '.join(sorted(motors))}")
+    sections = {}
+    for sec, keys in SECTION_FIELDS.items():
+        r.only_keys((sec,), keys)
+        sections[sec] = {k: r.positive((sec, k)) for k in keys}
+    gain = sections["controller"]
+    for k in ("duty_limit", "duty_limit_phi6"):
+        if gain[k] > 1.0:
+            raise r.err(("controller", k), "a duty limit is a fraction of the supply, <= 1")
+
     return HandSpec(
         name=r.get(("name",), str), path=loc.file,
         hand_length=r.positive(("anthropometry", "hand_length_mm"), _MM), palm=palm,
@@ -324,7 +385,7 @@ def _parse(loc: Located) -> HandSpec:
         planar_fourbar_finger=planar["planar_fourbar_finger"],
         planar_fourbar_thumb=planar["planar_fourbar_thumb"], actuators=tuple(actuators),
         masses=masses, link_parts=parts, cost_items=tuple(items),
-        paper_cost_usd=r.get(("cost", "paper_total_usd")), raw=loc)
+        paper_cost_usd=r.get(("cost", "paper_total_usd")), motors=motors, **sections, raw=loc)
 
 
 def _branch(r: _Reader, path) -> int:

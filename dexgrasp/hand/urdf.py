@@ -84,9 +84,13 @@ def _link(name: str, inertial: str, visual: str | None, collision: str | None) -
 
 
 def urdf_string(spec, mesh_dir_rel: str = "meshes", *, name: str = "dexlink",
-                kinematics=None) -> str:
+                kinematics=None, inertia_floor: float = 0.0) -> str:
     """The URDF text; meshes are referenced as ``{mesh_dir_rel}/{link}.stl`` (visual) and
-    ``{mesh_dir_rel}/{link}_collision.stl`` (collision), relative to the URDF file."""
+    ``{mesh_dir_rel}/{link}_collision.stl`` (collision), relative to the URDF file.
+
+    ``inertia_floor`` [kg m^2] raises each principal moment of the moving links to at least
+    this value (the simulator's stand-in for the drivetrain's reflected inertia; 0 = the
+    inertias computed from the meshes, as exported for users)."""
     from dexgrasp.hand.geometry import geometry_links, link_inertials
     from dexgrasp.kinematics.hand import HandKinematics
 
@@ -102,7 +106,11 @@ def urdf_string(spec, mesh_dir_rel: str = "meshes", *, name: str = "dexlink",
     for link in chain.link_names:
         mesh = (f"{rel}/{link}.stl", f"{rel}/{link}_collision.stl") if link in has_mesh \
             else (None, None)
-        out.append(_link(link, _inertial(*inertials[link]), *mesh))
+        mass, com, inertia = inertials[link]
+        if inertia_floor > 0 and link != "palm":
+            inertia = np.array(inertia, dtype=float)
+            inertia[np.diag_indices(3)] = np.maximum(np.diag(inertia), inertia_floor)
+        out.append(_link(link, _inertial(mass, com, inertia), *mesh))
     flex = {digit_joints(f)[i] for f in FINGERS for i in (1, 2, 3)}
     index = {n: i for i, n in enumerate(kin.JOINT_NAMES)}
     for j in chain.joints:
@@ -124,7 +132,7 @@ def urdf_string(spec, mesh_dir_rel: str = "meshes", *, name: str = "dexlink",
     return "".join(out)
 
 
-def write_urdf(spec, out_dir, *, name: str = "dexlink") -> Path:
+def write_urdf(spec, out_dir, *, name: str = "dexlink", inertia_floor: float = 0.0) -> Path:
     """Write ``out_dir/{name}.urdf`` and its meshes under ``out_dir/meshes/`` (binary STL,
     [m]); return the URDF path. The folder is self-contained (relative mesh paths)."""
     from dexgrasp.hand.geometry import link_collision_meshes, link_visual_meshes
@@ -137,5 +145,6 @@ def write_urdf(spec, out_dir, *, name: str = "dexlink") -> Path:
         for link, mesh in meshes.items():
             mesh.export(mesh_dir / f"{link}{suffix}.stl", file_type="stl")
     path = out / f"{name}.urdf"
-    path.write_text(urdf_string(spec, "meshes", name=name), encoding="utf-8")
+    path.write_text(urdf_string(spec, "meshes", name=name, inertia_floor=inertia_floor),
+                    encoding="utf-8")
     return path

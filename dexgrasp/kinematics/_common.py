@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["wrap", "pick_branch", "BRANCH_TOL"]
+__all__ = ["wrap", "pick_branch", "uniform_branch", "BRANCH_TOL"]
 
 #: two candidate inputs reproduce the requested output when their forward error is below this [rad]
 BRANCH_TOL = 1e-7
@@ -37,3 +37,20 @@ def pick_branch(candidates, forward_error, offset):
             best_a = np.where(take, a, best_a)
             best_key = np.where(take, key, best_key)
     return best_a
+
+
+def uniform_branch(inverse_candidates, forward, a_grid):
+    """The candidate index (0 or 1) that inverts ``forward`` everywhere on ``a_grid``, or None.
+
+    ``inverse_candidates(out) -> (cand0, cand1)`` in actuator coordinates; ``forward(a)`` the
+    forward map. When one branch is right over the whole working stroke (no singularity in
+    it) the inverse can skip :func:`pick_branch` (the whole-hand hot path).
+    """
+    a_grid = np.asarray(a_grid, dtype=float)
+    out = forward(a_grid)
+    ok = np.isfinite(out)
+    a_grid, out = a_grid[ok], out[ok]
+    for k, cand in enumerate(inverse_candidates(out)):
+        if np.all(np.abs(wrap(cand - a_grid)) < 1e-9):
+            return k
+    return None

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dexgrasp.errors import UnreachableError
-from dexgrasp.kinematics._common import pick_branch, wrap
+from dexgrasp.kinematics._common import pick_branch, uniform_branch, wrap
 
 __all__ = ["CrossedFourBar"]
 
@@ -57,6 +57,7 @@ class CrossedFourBar:
     branch: int = 1
     name: str = "crossed_fourbar"
     _ref: tuple = field(init=False, repr=False, compare=False)
+    _inv_branch: int | None = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self):
         if min(self.l_m, self.l_p, self.l_d, self.l_j) <= 0:
@@ -70,6 +71,10 @@ class CrossedFourBar:
         s_p = 1.0 if tp1 >= tp0 else -1.0
         s_d = 1.0 if td1 >= td0 else -1.0
         object.__setattr__(self, "_ref", (float(tp0), float(td0), s_p, s_d))
+        object.__setattr__(self, "_inv_branch", None)
+        grid = np.linspace(-0.05, 1.05, 1101) * self.stroke
+        object.__setattr__(self, "_inv_branch", uniform_branch(
+            lambda q: self._inverse_candidates(q)[:2], lambda a: self.forward(a)[0], grid))
 
     # ---- absolute-angle solution (paper Eqs. 2-7) ---------------------------------------
     def _outputs_abs(self, theta_m):
@@ -108,18 +113,23 @@ class CrossedFourBar:
         q_dip = s_d * wrap(td - td0)
         return q_pip, q_dip
 
-    def inverse(self, q_pip):
-        """PIP angle [rad] -> actuator angle [rad], the exact inverse on the coupling manifold."""
-        q_pip = np.asarray(q_pip, dtype=float)
+    def _inverse_candidates(self, q_pip):
         tp0, _, s_p, _ = self._ref
-        tp = tp0 + s_p * q_pip
+        tp = tp0 + s_p * np.asarray(q_pip, dtype=float)
         lm, lp, ld, lj = self.l_m, self.l_p, self.l_d, self.l_j
         vx, vy = lj * np.cos(tp), lj * np.sin(tp) - lp
-        v = np.hypot(vx, vy)
+        v = np.sqrt(vx * vx + vy * vy)
         with np.errstate(invalid="ignore"):
             acos = np.arccos((v * v + lm * lm - ld * ld) / (2.0 * lm * v))
         base = np.arctan2(vy, vx)
-        return pick_branch((base + acos, base - acos),
+        return wrap(base + acos - self.theta_m0), wrap(base - acos - self.theta_m0), tp
+
+    def inverse(self, q_pip):
+        """PIP angle [rad] -> actuator angle [rad], the exact inverse on the coupling manifold."""
+        c0, c1, tp = self._inverse_candidates(q_pip)
+        if self._inv_branch is not None:
+            return (c0, c1)[self._inv_branch]
+        return pick_branch((c0 + self.theta_m0, c1 + self.theta_m0),
                            lambda th: np.abs(wrap(self._outputs_abs(th)[0] - tp)), self.theta_m0)
 
     def dip_from_pip(self, q_pip):

@@ -25,9 +25,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dexgrasp.kinematics._common import pick_branch, wrap
+from dexgrasp.kinematics._common import pick_branch, uniform_branch, wrap
 
-__all__ = ["PlanarFourBar"]
+__all__ = ["PlanarFourBar", "SERVO_TRAVEL_DEG"]
+
+#: servo horn travel over which the inverse branch is checked [deg] (KST X06: +-60 default)
+SERVO_TRAVEL_DEG = 65.0
 
 
 @dataclass(frozen=True)
@@ -44,12 +47,17 @@ class PlanarFourBar:
     sign: float = 1.0
     name: str = "planar_fourbar"
     _ref: float = field(init=False, repr=False, compare=False)
+    _inv_branch: int | None = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self):
         tb0 = self._theta_b(np.float64(self.theta_s0))
         if not np.isfinite(tb0):
             raise ValueError(f"{self.name}: the loop does not close at the servo centre")
         object.__setattr__(self, "_ref", float(tb0))
+        object.__setattr__(self, "_inv_branch", None)
+        object.__setattr__(self, "_inv_branch", uniform_branch(
+            lambda q: self._inverse_candidates(q)[:2], self.forward,
+            np.radians(np.linspace(-SERVO_TRAVEL_DEG, SERVO_TRAVEL_DEG, 1201))))
 
     def _theta_b(self, ts):
         return np.arctan2(*self._sc_b(ts))
@@ -80,16 +88,22 @@ class PlanarFourBar:
         sq = self.sign * (sb * c0 - cb * s0)
         return np.arctan2(sq, cq), cq, sq
 
-    def inverse(self, q):
-        """Abduction ``q`` [rad] -> servo angle [rad] (same assembly mode)."""
+    def _inverse_candidates(self, q):
         tb = self._ref + self.sign * np.asarray(q, dtype=float)
         ls, lc, lb, xb, yb = self.l_s, self.l_c, self.l_b, self.x_b, self.y_b
         wx, wy = xb - lb * np.cos(tb), yb - lb * np.sin(tb)
-        w = np.hypot(wx, wy)
+        w = np.sqrt(wx * wx + wy * wy)
         with np.errstate(invalid="ignore"):
             acos = np.arccos((w * w + ls * ls - lc * lc) / (2.0 * ls * w))
         base = np.arctan2(wy, wx)
-        return pick_branch((base + acos, base - acos),
+        return wrap(base + acos - self.theta_s0), wrap(base - acos - self.theta_s0), tb
+
+    def inverse(self, q):
+        """Abduction ``q`` [rad] -> servo angle [rad] (same assembly mode)."""
+        c0, c1, tb = self._inverse_candidates(q)
+        if self._inv_branch is not None:
+            return (c0, c1)[self._inv_branch]
+        return pick_branch((c0 + self.theta_s0, c1 + self.theta_s0),
                            lambda ts: np.abs(wrap(self._theta_b(ts) - tb)), self.theta_s0)
 
     def ratio(self, a):

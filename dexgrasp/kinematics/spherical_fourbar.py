@@ -149,15 +149,30 @@ class SphericalFourBar:
             sb = c["fbranch"] * np.sqrt(r2 - S * S)   # r sin(beta)
         return np.arctan2(Q * S + P * sb, P * S - Q * sb)
 
+    def _b_components(self, theta, cphi, sphi):
+        """``B`` and ``dB/dtheta`` as component tuples (hot path, no stacking)."""
+        c = self._c
+        ct, st = np.cos(theta), np.sin(theta)
+        bpa, bpe, bx = c["b_par"], c["b_perp"], c["b_x"]
+        v = [bpa[k] + ct * bpe[k] + st * bx[k] for k in range(3)]
+        dv = [-st * bpe[k] + ct * bx[k] for k in range(3)]
+        # R_x(-phi): (x, c y + s z, -s y + c z)
+        B = (v[0], cphi * v[1] + sphi * v[2], -sphi * v[1] + cphi * v[2])
+        Bt = (dv[0], cphi * dv[1] + sphi * dv[2], -sphi * dv[1] + cphi * dv[2])
+        return B, Bt
+
     def actuator(self, theta, phi):
         """Inverse: flexion ``theta`` and abduction ``phi`` [rad] -> actuator angle [rad]."""
         c = self._c
-        B = self.pin_b(theta, phi)
-        S = c["cos_c"] - c["ca"] * (B @ c["um"])
-        P = c["sa"] * (B @ c["e1"])
-        Q = c["sa"] * (B @ c["e2"])
+        theta = np.asarray(theta, dtype=float)
+        phi = np.asarray(phi, dtype=float)
+        B, _ = self._b_components(theta, np.cos(phi), np.sin(phi))
+        um, e1, e2 = c["um"], c["e1"], c["e2"]
+        S = c["cos_c"] - c["ca"] * (B[0] * um[0] + B[1] * um[1] + B[2] * um[2])
+        P = c["sa"] * (B[0] * e1[0] + B[1] * e1[1] + B[2] * e1[2])
+        Q = c["sa"] * (B[0] * e2[0] + B[1] * e2[1] + B[2] * e2[2])
         with np.errstate(invalid="ignore"):
-            psi = np.arctan2(Q, P) + c["ibranch"] * np.arccos(S / np.hypot(P, Q))
+            psi = np.arctan2(Q, P) + c["ibranch"] * np.arccos(S / np.sqrt(P * P + Q * Q))
         return wrap(psi - self.crank_rest)
 
     def residual(self, a, theta, phi):
@@ -166,20 +181,24 @@ class SphericalFourBar:
         return np.sum(A * self.pin_b(theta, phi), axis=-1) - self._c["cos_c"]
 
     def ratios(self, a, phi):
-        """``(dtheta/da, dtheta/dphi)`` [rad/rad] at the assembled pose, analytic."""
+        """``(dtheta/da, dtheta/dphi)`` [rad/rad] at the assembled pose, analytic.
+
+        From ``g(psi, theta, phi) = A.B - cos c``: ``dtheta/da = -g_psi / g_theta`` and
+        ``dtheta/dphi = -g_phi / g_theta`` with ``g_phi = -A.(x cross B)``.
+        """
         c = self._c
         a = np.asarray(a, dtype=float)
         phi = np.asarray(phi, dtype=float)
-        theta = self.flexion(a, phi)
+        cphi, sphi = np.cos(phi), np.sin(phi)
+        theta = self.flexion_cs(a, cphi, sphi)
         psi = self.crank_rest + a
-        A = self._crank(psi)
-        cp, sp = np.cos(psi)[..., None], np.sin(psi)[..., None]
-        A_psi = c["sa"] * (-sp * c["e1"] + cp * c["e2"])
-        th = theta[..., None]
-        B = _rx(-phi, c["b_par"] + np.cos(th) * c["b_perp"] + np.sin(th) * c["b_x"])
-        B_t = _rx(-phi, -np.sin(th) * c["b_perp"] + np.cos(th) * c["b_x"])
-        g_psi = np.sum(A_psi * B, axis=-1)
-        g_t = np.sum(A * B_t, axis=-1)
-        g_phi = -np.sum(A * np.cross(np.array([1.0, 0.0, 0.0]), B), axis=-1)
+        cp, sp = np.cos(psi), np.sin(psi)
+        k0, k1, k2 = c["k0"], c["k1"], c["k2"]
+        A = [k0[k] + cp * k1[k] + sp * k2[k] for k in range(3)]
+        Ap = [-sp * k1[k] + cp * k2[k] for k in range(3)]
+        B, Bt = self._b_components(theta, cphi, sphi)
+        g_psi = Ap[0] * B[0] + Ap[1] * B[1] + Ap[2] * B[2]
+        g_t = A[0] * Bt[0] + A[1] * Bt[1] + A[2] * Bt[2]
+        # x cross B = (0, -B_z, B_y)
+        g_phi = -(A[1] * -B[2] + A[2] * B[1])
         return -g_psi / g_t, -g_phi / g_t
-

@@ -148,17 +148,17 @@ actuators:
   ring_abd:   {type: servo, mechanism: planar_fourbar_finger, joint_sign: -1, min_deg: -50.0, max_deg: 50.0}
   little_abd: {type: servo, mechanism: planar_fourbar_finger, joint_sign: -1, min_deg: -60.0, max_deg: 60.0}
   thumb_abd:  {type: servo, mechanism: planar_fourbar_thumb, joint_sign: 1, min_deg: -60.0, max_deg: 60.0}
-  index_mcp:  {type: dc_motor, motor: n20_12v, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
-  middle_mcp: {type: dc_motor, motor: n20_12v, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
-  ring_mcp:   {type: dc_motor, motor: n20_12v, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
-  little_mcp: {type: dc_motor, motor: n20_12v, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
-  index_pip:  {type: dc_motor_worm, motor: n20_12v, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
-  middle_pip: {type: dc_motor_worm, motor: n20_12v, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
-  ring_pip:   {type: dc_motor_worm, motor: n20_12v, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
-  little_pip: {type: dc_motor_worm, motor: n20_12v, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
-  thumb_cmc:  {type: dc_motor_worm, motor: n20_12v, mechanism: worm, min_deg: 0.0, max_deg: 95.0}
-  thumb_mcp:  {type: dc_motor_worm, motor: n20_12v, mechanism: worm, min_deg: 0.0, max_deg: 100.0}
-  thumb_ip:   {type: dc_motor_worm, motor: phi6_6v, mechanism: worm, min_deg: 0.0, max_deg: 80.0}
+  index_mcp:  {type: dc_motor, motor: n20_298, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
+  middle_mcp: {type: dc_motor, motor: n20_298, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
+  ring_mcp:   {type: dc_motor, motor: n20_298, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
+  little_mcp: {type: dc_motor, motor: n20_298, mechanism: spherical_fourbar, min_deg: 0.0, max_deg: 120.0}
+  index_pip:  {type: dc_motor_worm, motor: n20_100, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
+  middle_pip: {type: dc_motor_worm, motor: n20_100, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
+  ring_pip:   {type: dc_motor_worm, motor: n20_100, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
+  little_pip: {type: dc_motor_worm, motor: n20_100, mechanism: crossed_fourbar, min_deg: 0.0, max_deg: 89.02}
+  thumb_cmc:  {type: dc_motor_worm, motor: n20_100, mechanism: worm, min_deg: 0.0, max_deg: 95.0}
+  thumb_mcp:  {type: dc_motor_worm, motor: n20_100, mechanism: worm, min_deg: 0.0, max_deg: 100.0}
+  thumb_ip:   {type: dc_motor_worm, motor: phi6_136, mechanism: worm, min_deg: 0.0, max_deg: 80.0}
   sources:
     servo_limits: "[datasheet] KST X06 default travel +-60 deg (1000-2000 us); middle and ring use +-50 deg of it so the four abduction ranges stay within the paper's 30-40 deg"
     joint_sign: "[design] ring and little linkages are mirrored (servos on the ulnar side), so positive servo rotation spreads every finger away from the middle"
@@ -215,3 +215,126 @@ cost:
     - {item: "Electronic wire", unit_usd: 1.0, number: 10}
   paper_total_usd: 390.0
   source: "[paper] Table II. Note: the table lists 4 KST servos while the text names 5 servo motors; the total is reproduced as printed (number null = lump sum)"
+
+# ---- motor layer (issue 3) -----------------------------------------------------------------
+# Brushed DC gearmotors: bare-motor constants of the Pololu HPCB 12 V family (the documented
+# proxy for the paper's generic phi12 N20 motors, shared/reference/actuators.md Sec. 1).
+motors:
+  n20_298:                 # MCP flexion (spherical four-bar, no worm): 298:1 N20
+    nominal_voltage_v: 12.0
+    resistance_ohm: 16.0
+    torque_constant_nm_per_a: 0.00306
+    back_emf_v_s_per_rad: 0.00306
+    no_load_current_a: 0.08
+    rotor_inertia_kg_m2: 2.4e-8
+    gear_ratio: 297.92
+    gear_efficiency: 0.55
+    gearbox_torque_limit_nm: 0.196
+    encoder_counts_per_motor_rev: 28
+    sources:
+      nominal_voltage_v: "[paper] rated voltage of 12 V (Sec. Force and Load Performance)"
+      resistance_ohm: "[derived] 12 V / 0.75 A stall current (actuators.md 1b)"
+      torque_constant_nm_per_a: "[derived] (12 - 0.08 x 16) / 3510 rad/s no-load motor speed (actuators.md 1b)"
+      back_emf_v_s_per_rad: "[derived] equal to Kt in SI"
+      no_load_current_a: "[datasheet] Pololu HPCB 12V 80 mA"
+      rotor_inertia_kg_m2: "[estimate] 1/2 m r^2 with m = 3 g, r = 4 mm (actuators.md 1b)"
+      gear_ratio: "[datasheet] Pololu 298:1 (297.92) gearbox; ~110 rpm at 12 V: 120 deg crank stroke in about 0.2 s"
+      gear_efficiency: "[derived] 0.9 per spur stage over 5-6 stages (actuators.md 1b)"
+      gearbox_torque_limit_nm: "[datasheet] Pololu: 2 kg-cm recommended instantaneous limit for this ratio"
+      encoder_counts_per_motor_rev: "[datasheet] generic N20 magnetic encoder 7 PPR x4 (actuators.md 1d)"
+  n20_100:                 # PIP (crossed four-bar) and thumb CMC/MCP, each behind a worm stage
+    nominal_voltage_v: 12.0
+    resistance_ohm: 16.0
+    torque_constant_nm_per_a: 0.00306
+    back_emf_v_s_per_rad: 0.00306
+    no_load_current_a: 0.08
+    rotor_inertia_kg_m2: 2.4e-8
+    gear_ratio: 100.37
+    gear_efficiency: 0.62
+    gearbox_torque_limit_nm: 0.196
+    encoder_counts_per_motor_rev: 28
+    source: "[datasheet] as n20_298 with the Pololu 100:1 gearbox (330 rpm, 1.3 kg-cm stall at 12 V [S]); efficiency 0.62 [derived] from stall torque / (ratio x bare stall torque)"
+  phi6_136:                # thumb IP: 6 mm planetary gearmotor behind a worm stage
+    nominal_voltage_v: 6.0
+    resistance_ohm: 30.0
+    torque_constant_nm_per_a: 0.00155
+    back_emf_v_s_per_rad: 0.00155
+    no_load_current_a: 0.03
+    rotor_inertia_kg_m2: 1.5e-9
+    gear_ratio: 136.0
+    gear_efficiency: 0.53
+    gearbox_torque_limit_nm: 0.05
+    encoder_counts_per_motor_rev: 28
+    sources:
+      nominal_voltage_v: "[estimate] 6 mm micro motors are 3-6 V parts; driven from the 12 V rail with duty capped to the 6 V rating (controller.duty_limit_phi6)"
+      resistance_ohm: "[estimate] 6 V / 0.2 A stall for a 6 x 9 mm coreless motor"
+      torque_constant_nm_per_a: "[derived] (6 - 0.03 x 30) / 3300 rad/s (31-33 krpm, actuators.md Sec. 2)"
+      back_emf_v_s_per_rad: "[derived] equal to Kt in SI"
+      no_load_current_a: "[estimate]"
+      rotor_inertia_kg_m2: "[estimate] 1/2 m r^2 with m = 0.5 g, r = 2.5 mm"
+      gear_ratio: "[derived] 3-stage 6 mm planetary ~1:136 (actuators.md Sec. 2)"
+      gear_efficiency: "[datasheet] 81% per planetary stage, 3 stages (Citizen Micro, actuators.md 1b)"
+      gearbox_torque_limit_nm: "[estimate] ~0.2 kg-cm placeholder (actuators.md Sec. 2)"
+      encoder_counts_per_motor_rev: "[design] same Hall encoder class as the N20s"
+
+driver:                    # L9110S H-bridge, one channel per DC motor
+  supply_voltage_v: 12.0
+  duty_bits: 12
+  drop_v: 1.0
+  drop_ohm: 2.4
+  current_limit_a: 0.8
+  sources:
+    supply_voltage_v: "[paper] 12 V rated voltage"
+    duty_bits: "[datasheet] ESP32 LEDC 12-bit duty at 19.5 kHz (actuators.md Sec. 6)"
+    drop_v: "[estimate] fit V_drop = 1.0 V + 2.4 ohm x I to measured L9110S drops (actuators.md Sec. 4)"
+    drop_ohm: "[estimate] same fit"
+    current_limit_a: "[datasheet] 800 mA continuous per channel"
+
+worm:                      # single-start steel worm on a brass wheel
+  wheel_teeth: 20
+  module_mm: 0.5
+  worm_pitch_diameter_mm: 6.0
+  pressure_angle_deg: 20.0
+  friction_coefficient: 0.10
+  face_width_mm: 6.0
+  lewis_form_factor: 0.30
+  allowable_bending_stress_mpa: 200.0
+  sources:
+    wheel_teeth: "[design] 20:1 after the gearmotor: the PIP crank's 89 deg stroke takes about 1 s at 12 V"
+    module_mm: "[datasheet] m0.5 miniature worm (actuators.md Sec. 5 table)"
+    worm_pitch_diameter_mm: "[datasheet] m0.5, d1 = 6 mm: lead angle 4.76 deg (actuators.md Sec. 5)"
+    pressure_angle_deg: "[datasheet] standard 20 deg normal pressure angle"
+    friction_coefficient: "[datasheet] greased worm gear 0.1 (actuators.md Sec. 5)"
+    face_width_mm: "[design] sized so the wheel carries the PIP motor's own stall torque through the worm (0.86 N m at 12 V) without stripping: 6 mm gives 0.90 N m by Lewis; 4 mm (0.60 N m) would strip at stall. Fits the 17 mm finger"
+    lewis_form_factor: "[estimate] Lewis Y for a 20-tooth wheel, about 0.3"
+    allowable_bending_stress_mpa: "[estimate] leaded brass CuZn39Pb3 static bending, below its ~250 MPa yield"
+
+servo:                     # KST X06 micro digital servo, abduction
+  supply_voltage_v: 7.4
+  stall_torque_nm_at_8v4: 0.176
+  speed_rad_s: 10.0
+  deadband_us: 2.0
+  us_per_deg: 8.333
+  sources:
+    supply_voltage_v: "[design] 2S rail within the X06 HV range (3.8-8.4 V)"
+    stall_torque_nm_at_8v4: "[datasheet] 1.8 kgf-cm (actuators.md Sec. 3), scaled linearly with supply voltage"
+    speed_rad_s: "[estimate] ~0.1 s/60 deg for HV sub-micro servos (actuators.md Sec. 3)"
+    deadband_us: "[estimate] typical digital servo deadband 1-2 us"
+    us_per_deg: "[datasheet] 1000-2000 us for -60..+60 deg: 1000/120"
+
+controller:                # ESP32 firmware: PID position loop per DC motor
+  firmware_rate_hz: 500.0
+  kp_duty_per_rad: 6.0
+  ki_duty_per_rad_s: 8.0
+  kd_duty_s_per_rad: 0.05
+  duty_limit: 1.0
+  duty_limit_phi6: 0.5
+  integral_limit_duty: 0.5
+  sources:
+    firmware_rate_hz: "[datasheet] 500 Hz-1 kHz position PID in comparable ESP32 projects (actuators.md Sec. 6)"
+    kp_duty_per_rad: "[design] full duty at 1/6 rad (~10 deg) of actuator error"
+    ki_duty_per_rad_s: "[design] drives the duty past the H-bridge drop plus motor friction (~0.2 duty) within ~1 s of a 1 deg error"
+    kd_duty_s_per_rad: "[design] light damping of the crank motion"
+    duty_limit: "[design] full supply"
+    duty_limit_phi6: "[derived] 6 V / 12 V supply for the 6 V motor"
+    integral_limit_duty: "[design] anti-windup clamp"
