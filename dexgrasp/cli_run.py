@@ -109,12 +109,16 @@ def run_group():
               help="Override a field before validation (value parsed as YAML); repeatable.")
 @click.option("--resume", is_flag=True, help="Continue the run in --out, skipping done trials.")
 @click.option("--json", "as_json", is_flag=True, help="Print only the summary JSON.")
-def run_experiment_cmd(file, out, workers, seed, sets, resume, as_json):
+@click.option("--gui", is_flag=True, help="Watch in the PyBullet GUI (implies --workers 1).")
+def run_experiment_cmd(file, out, workers, seed, sets, resume, as_json, gui):
     """Validate FILE, run its trials in parallel, write trials.jsonl, summary and report."""
     from dexgrasp.experiments.runner import run_experiment
+    if gui:
+        os.environ["DEXGRASP_GUI"] = "1"
+        workers = 1
     from dexgrasp.experiments.schema import ExperimentConfigError
     args = {"command": "run experiment", "file": file, "out": out, "workers": workers,
-            "seed": seed, "set": list(sets), "resume": resume, "json": as_json}
+            "seed": seed, "set": list(sets), "resume": resume, "json": as_json, "gui": gui}
     try:
         res = run_experiment(file, out=out, workers=workers, seed=seed, sets=sets,
                              resume=resume, progress=TerminalProgress(), cli_args=args)

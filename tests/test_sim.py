@@ -8,7 +8,8 @@ unpowered finger and hand give way.
 "Back-drivable" needs the whole drivetrain: with only the worm made back-drivable (mu = 0.02,
 eta_r = 0.74) the 100:1 spur gearbox behind it still resists, its friction reflected through
 the worm (0.04 N m x 20 / 0.74 = 1.07 N m at the wheel) exceeding the tooth strength, so the
-model (rightly) still holds. We therefore also give the gearmotor a 10:1 gearbox.
+model (rightly) still holds. We therefore also take the gearmotor's friction (its no-load
+current) down 16-fold, to 0.07 N m at the wheel.
 """
 
 from __future__ import annotations
@@ -24,14 +25,16 @@ from dexgrasp.kinematics import HandKinematics
 from dexgrasp.sim.rollout import Keyframe, Rollout
 
 KIN = HandKinematics.default()
-BACKDRIVABLE = {"worm.friction_coefficient": 0.02, "motors.n20_100.gear_ratio": 10.0}
+BACKDRIVABLE = {"worm.friction_coefficient": 0.02, "motors.n20_100.no_load_current_a": 0.005}
 
 
 def test_free_motion_reaches_targets_with_coupled_dip():
-    target = KIN.actuator_vector({"index_mcp": 90, "index_pip": 60, "thumb_abd": 30,
-                                  "thumb_cmc": 40, "ring_abd": -20})
+    # the thumb lies in front of the index in the open pose: move it out of the way first
+    thumb_out = KIN.actuator_vector({"thumb_abd": 60, "thumb_cmc": 95})
+    target = KIN.actuator_vector({"thumb_abd": 60, "thumb_cmc": 95, "index_mcp": 90,
+                                  "index_pip": 60, "little_abd": 30, "ring_pip": 45})
     with Rollout(KIN) as r:
-        tr = r.run([Keyframe(target, 1.5)])
+        tr = r.run([Keyframe(thumb_out, 1.2), Keyframe(target, 1.5)])
     assert tr.status == "ok"
     err = np.degrees(np.abs(tr["a"][-1] - target))
     assert err.max() < 1.5, dict(zip(KIN.ACTUATOR_NAMES, err.round(2), strict=True))
@@ -41,12 +44,26 @@ def test_free_motion_reaches_targets_with_coupled_dip():
     assert abs(np.degrees(q[KIN.joint_index("index_dip")] - dip_coupled)) < 0.2
 
 
+def test_self_collision_is_physical_between_non_adjacent_links_only():
+    target = KIN.actuator_vector({"index_mcp": 90, "index_pip": 60})
+    with Rollout(KIN) as r:
+        r.run([Keyframe(target, 0.6)])
+        names = {v: k for k, v in r.hand.link_index.items()}
+        pairs = {frozenset((names[c[3]], names[c[4]])) for c in p.getContactPoints(
+            bodyA=r.hand.body_id, bodyB=r.hand.body_id, physicsClientId=r.cid)}
+    assert any({"index_proximal"} < set(pr) and any(n.startswith("thumb") for n in pr)
+               for pr in pairs), pairs           # the flexing index meets the thumb
+    from dexgrasp.collision.self_collision import HandCollision
+    adjacent = HandCollision(KIN.spec).adjacent
+    assert not (pairs & adjacent)                # joints' own overlaps are filtered out
+
+
 def test_blow_up_ends_the_trial_with_a_reason_not_an_exception():
     with Rollout(KIN) as r:
         link = r.hand.link_index["index_distal"]
 
         def kick(rr, t):
-            p.applyExternalForce(rr.hand.body_id, link, [0, 0, -5e4], [0, 0, 0.19],
+            p.applyExternalForce(rr.hand.body_id, link, [0, 0, -5e7], [0, 0, 0.19],
                                  p.WORLD_FRAME, physicsClientId=rr.cid)
         r.step_hooks.append(kick)
         tr = r.run([Keyframe(np.zeros(16), 0.5, powered=False)])

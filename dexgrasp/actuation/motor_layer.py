@@ -106,6 +106,17 @@ class MotorLayer:
         self.mode[self.is_servo] = SERVO
         self._t_next = 0.0
 
+    _STATE = ("target", "integral", "prev_meas", "duty", "mode", "_t_next", "powered")
+
+    def snapshot(self) -> dict:
+        """The firmware and drive state, to :meth:`restore` later (with a simulator state)."""
+        return {k: np.copy(getattr(self, k)) for k in self._STATE}
+
+    def restore(self, snap: dict) -> None:
+        for k in self._STATE:
+            v = np.copy(snap[k])
+            setattr(self, k, float(v) if k == "_t_next" else v)
+
     def set_targets(self, a_target) -> None:
         """Actuator targets [rad], clipped to the actuator limits (as the firmware does)."""
         self.target = np.clip(np.asarray(a_target, dtype=float), self.lo, self.hi)

@@ -47,6 +47,10 @@ GEAR_ERP = 0.3
 #: [1/s] position feedback of a holding channel: PyBullet's velocity motors hold a velocity,
 #: not a position, and creep under a steady load; a held (self-locked) joint must not creep
 HOLD_GAIN = 50.0
+#: [N m] strength of a joint's mechanical end stop, which this layer enforces on the primary
+#: joints: PyBullet's own joint limits are soft (a finger pushed by a neighbour went 20 deg
+#: past one), while the hand's end stops are structural
+END_STOP_TORQUE = 20.0
 GEAR_MAX_FORCE = 50.0  # [N m] the linkage is structural; far above any motor torque
 
 
@@ -72,6 +76,16 @@ class HandDrive:
         self.applied_a = np.zeros(16)
         self.last = None
         self._held_q = np.full(16, np.nan)  # primary-joint angle latched when a hold begins
+        self._lo = kin.joint_limits.lo[_PRIM]
+        self._hi = kin.joint_limits.hi[_PRIM]
+
+    def snapshot(self) -> dict:
+        return {"count": self._count, "held_q": self._held_q.copy(), "last": self.last,
+                "motors": self.motors.snapshot()}
+
+    def restore(self, snap: dict) -> None:
+        self._count, self._held_q, self.last = snap["count"], snap["held_q"].copy(), snap["last"]
+        self.motors.restore(snap["motors"])
 
     # ---- state in actuator space ---------------------------------------------------------
     def joint_state(self):
@@ -81,11 +95,11 @@ class HandDrive:
         tau = np.array([s[3] for s in st])
         return q, qd, tau
 
-    def ratios(self, a):
-        """Primary-joint ratios ``r = dq_primary/da`` (16,) and MCP ``dtheta/dphi`` (4,)."""
+    def ratios(self, a, abd):
+        """Primary-joint ratios ``r = dq_primary/da`` (16,) and MCP ``dtheta/dphi`` (4,), at
+        actuator angles ``a`` with the fingers' abduction joint angles ``abd`` (4,)."""
         kin = self.kin
         r = np.ones(16)
-        abd = kin.abd_linkage.forward(a[_ABD_A]) * kin._abd_sign
         r[_ABD_A] = kin.abd_linkage.ratio(a[_ABD_A]) * kin._abd_sign
         r_m, r_phi = kin.mcp_linkage.ratios(a[_MCP_A], abd)
         r[_MCP_A] = r_m
@@ -104,7 +118,7 @@ class HandDrive:
             return self.last, False
         q, qd, tau_q = self.joint_state()
         a = self.kin.joints_to_actuators(q, project=True, check=False)
-        r, r_phi, r_pip, r_dip = self.ratios(a)
+        r, r_phi, r_pip, r_dip = self.ratios(a, q[_ABD_J])
         qd_p = qd[_PRIM]
         phid = qd[_ABD_J]
         ad = qd_p / r
@@ -113,13 +127,19 @@ class HandDrive:
         drive = self.motors.step(t, a, ad, self.applied_a)
         v_j = r * drive.v_target
         v_j[_MCP_A] += r_phi * phid
+        f_j = drive.f_max / np.abs(r)
         from dexgrasp.actuation.motor_layer import HOLD
         holding = drive.mode == HOLD
         q_p = q[_PRIM]
         self._held_q = np.where(holding, np.where(np.isnan(self._held_q), q_p, self._held_q),
                                 np.nan)
         v_j = np.where(holding, HOLD_GAIN * (np.nan_to_num(self._held_q) - q_p), v_j)
-        f_j = drive.f_max / np.abs(r)
+        below, above = q_p < self._lo, q_p > self._hi
+        stop = below | above
+        if np.any(stop):
+            v_j = np.where(below, np.maximum(v_j, HOLD_GAIN * (self._lo - q_p)), v_j)
+            v_j = np.where(above, np.minimum(v_j, HOLD_GAIN * (self._hi - q_p)), v_j)
+            f_j = np.where(stop, np.maximum(f_j, END_STOP_TORQUE), f_j)
         p.setJointMotorControlArray(self.body, self.pb_primary, p.VELOCITY_CONTROL,
                                     targetVelocities=v_j.tolist(), forces=f_j.tolist(),
                                     physicsClientId=self.cid)

@@ -65,15 +65,22 @@ def _as_matrix(base_pose) -> np.ndarray:
     return T
 
 
-def load_hand(client_id: int, urdf_path, *, base_pose=None,
-              fixed_base: bool = True) -> PyBulletHand:
+def load_hand(client_id: int, urdf_path, *, base_pose=None, fixed_base: bool = True,
+              self_collision_pairs=None) -> PyBulletHand:
     """Load the hand URDF into client ``client_id`` with the palm frame at ``base_pose`` (4x4
-    or (position [m], quaternion xyzw); default identity). The file's inertias are used."""
+    or (position [m], quaternion xyzw); default identity). The file's inertias are used.
+
+    ``self_collision_pairs``: iterable of (link, link) names that may collide with each other
+    (the non-adjacent pairs of :class:`dexgrasp.collision.HandCollision`); None disables
+    self-collision (PyBullet's default)."""
     urdf_path = Path(urdf_path)
     if not urdf_path.is_file():
         raise FileNotFoundError(f"no URDF at {urdf_path}")
-    body = p.loadURDF(str(urdf_path), useFixedBase=fixed_base,
-                      flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=client_id)
+    flags = p.URDF_USE_INERTIA_FROM_FILE
+    if self_collision_pairs is not None:
+        flags |= p.URDF_USE_SELF_COLLISION
+    body = p.loadURDF(str(urdf_path), useFixedBase=fixed_base, flags=flags,
+                      physicsClientId=client_id)
     if body < 0:  # pragma: no cover - loadURDF raises on failure
         raise RuntimeError(f"PyBullet could not load {urdf_path}")
     joints, links = {}, {p.getBodyInfo(body, physicsClientId=client_id)[0].decode(): -1}
@@ -84,6 +91,14 @@ def load_hand(client_id: int, urdf_path, *, base_pose=None,
     missing = [n for n in JOINT_NAMES if n not in joints]
     if missing:
         raise ValueError(f"{urdf_path} lacks hand joints: {', '.join(missing)}")
+    if self_collision_pairs is not None:
+        allowed = {frozenset(pair) for pair in self_collision_pairs}
+        names = list(links)
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                if frozenset((a, b)) not in allowed:
+                    p.setCollisionFilterPair(body, body, links[a], links[b], 0,
+                                             physicsClientId=client_id)
     dyn = p.getDynamicsInfo(body, -1, physicsClientId=client_id)
     hand = PyBulletHand(client_id, body, urdf_path, joints, links, pose_to_matrix(dyn[3], dyn[4]))
     set_base_pose(hand, _as_matrix(base_pose))

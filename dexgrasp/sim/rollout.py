@@ -12,6 +12,7 @@ blow-up (NaN, an object flung away, a joint far past its limit) ends the rollout
 from __future__ import annotations
 
 import hashlib
+import os
 import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -28,7 +29,9 @@ from dexgrasp.sim.world import World, WorldConfig
 
 __all__ = ["Keyframe", "Trace", "Rollout", "TrialFailure", "JOINT_LIMIT_SLACK"]
 
-JOINT_LIMIT_SLACK = np.radians(5.0)  # a joint this far past its range is a blow-up
+#: a joint this far past its range is a blow-up [rad]. PyBullet's joint limits are soft: a finger
+#: pressed hard into an end stop goes a few degrees past it, which is contact, not a blow-up
+JOINT_LIMIT_SLACK = np.radians(20.0)
 #: [kg m^2] floor on each moving link's principal moments in the simulated URDF. The phalanges'
 #: own moments are 1e-8..1e-6 kg m^2, which leaves PyBullet's velocity motors unable to hold
 #: their force limits (a 0.5 N m torque was held by a 0.2 N m motor); 1e-5 makes them exact
@@ -61,7 +64,13 @@ class Keyframe:
 
 @dataclass
 class Trace:
-    """Recorded channels: name -> array with time along axis 0."""
+    """Recorded channels: name -> array with time along axis 0.
+
+    ``t`` [s]; ``a``, ``a_target`` actuator angles [rad]; ``motor_angle_rad`` the rotor angle
+    (actuator angle x gear ratio; servos: the horn); ``duty`` [-1, 1]; ``current_a`` [A];
+    ``mode`` (0 drive, 1 hold, 2 servo); ``q`` joint angles [rad]; ``link_force_n`` summed
+    contact normal force per link [N] (order: :attr:`Rollout.link_order`); ``<object>_pos``
+    [m] and ``<object>_quat`` (x, y, z, w) in the world frame; plus experiment channels."""
 
     channels: dict[str, np.ndarray] = field(default_factory=dict)
     status: str = "ok"
@@ -73,6 +82,18 @@ class Trace:
     def save(self, path: Path) -> Path:
         np.savez_compressed(path, **self.channels)
         return path
+
+
+_PAIRS: dict[int, tuple] = {}
+
+
+def _collision_pairs(spec):
+    """Non-adjacent link pairs that collide physically (same rule as the fcl checker)."""
+    hit = _PAIRS.get(id(spec))
+    if hit is None or hit[0] is not spec:
+        from dexgrasp.collision.self_collision import HandCollision
+        hit = _PAIRS[id(spec)] = (spec, HandCollision(spec).pairs)
+    return hit[1]
 
 
 def _cached_urdf(spec) -> Path:
@@ -90,14 +111,18 @@ class Rollout:
 
     def __init__(self, kin, *, world_config: WorldConfig | None = None,
                  supply_voltage: float | None = None, base_pose=None, fixed_base: bool = True,
-                 record_hz: float = 200.0, motors: MotorLayer | None = None, gui: bool = False,
+                 record_hz: float = 200.0, motors: MotorLayer | None = None,
+                 gui: bool | None = None,
                  drive_rate_hz: float | None = None):
         self.kin = kin
+        if gui is None:  # `dexgrasp run experiment --gui` sets this for its (single) worker
+            gui = os.environ.get("DEXGRASP_GUI") == "1"
         self.world = World(world_config, gui=gui)
         self.cid = self.world.cid
         base = np.eye(4) if base_pose is None else np.asarray(base_pose, dtype=float)
         self.hand = load_hand(self.cid, _cached_urdf(kin.spec), base_pose=base,
-                              fixed_base=fixed_base)
+                              fixed_base=fixed_base,
+                              self_collision_pairs=_collision_pairs(kin.spec))
         self.world.set_contact_properties(self.hand.body_id,
                                           [-1] + list(range(p.getNumJoints(
                                               self.hand.body_id, physicsClientId=self.cid))))
@@ -155,8 +180,8 @@ class Rollout:
     # ---- run -----------------------------------------------------------------------------
     def run(self, keyframes: list[Keyframe]) -> Trace:
         """Execute ``keyframes`` in order; never raises on a physics blow-up."""
-        rec: dict[str, list] = {k: [] for k in ("t", "a", "a_target", "duty", "current_a",
-                                                "mode", "q", "link_force_n")}
+        rec: dict[str, list] = {k: [] for k in ("t", "a", "a_target", "motor_angle_rad", "duty",
+                                                "current_a", "mode", "q", "link_force_n")}
         for name in self.objects:
             rec[f"{name}_pos"], rec[f"{name}_quat"] = [], []
         for name in self.channel_hooks:
@@ -178,7 +203,8 @@ class Rollout:
                 T_to = T_prev if kf.wrist is None else np.asarray(kf.wrist, float)
                 for i in range(n):
                     w = min(1.0, (i + 1) / n_move)
-                    self.motors.set_targets(a_from + w * (a_to - a_from))
+                    if i < n_move:  # the target ramp; then it stays
+                        self.motors.set_targets(a_from + w * (a_to - a_from))
                     if kf.wrist is not None:
                         T = T_to.copy()
                         T[:3, 3] = T_prev[:3, 3] + w * (T_to[:3, 3] - T_prev[:3, 3])
@@ -207,6 +233,7 @@ class Rollout:
         rec["t"].append(self.world.t)
         rec["a"].append(a)
         rec["a_target"].append(self.motors.target.copy())
+        rec["motor_angle_rad"].append(a * self.motors.ratio)  # rotor angle (servos: horn)
         rec["duty"].append(drive.duty)
         rec["current_a"].append(drive.current_a)
         rec["mode"].append(drive.mode)
@@ -224,6 +251,16 @@ class Rollout:
             rec[f"{name}_quat"].append(quat)
         for name, fn in self.channel_hooks.items():
             rec[name].append(fn(self))
+
+    def save(self) -> tuple:
+        """Snapshot of the simulator and motor-layer state (see :meth:`restore`)."""
+        return (p.saveState(physicsClientId=self.cid), self.drive.snapshot(), self.world.t)
+
+    def restore(self, snap: tuple) -> None:
+        state, drive, t = snap
+        p.restoreState(stateId=state, physicsClientId=self.cid)
+        self.drive.restore(drive)
+        self.world.t = t
 
     def link_poses(self) -> dict[str, np.ndarray]:
         return link_poses(self.hand)

@@ -1,7 +1,7 @@
 """Finger passive load (paper Fig. 6c): motors unpowered, a rising pull on the middle phalanx.
 
-The hand is held fixed; the finger is posed (``mcp_deg``, ``pip_deg`` actuator angles), the
-motors are switched off, and a force perpendicular to the middle phalanx (``direction``:
+The hand is held fixed; the finger is posed (``mcp_deg``, ``pip_deg`` actuator angles), its
+motors are switched off (the other fingers keep holding their pose), and a force perpendicular to the middle phalanx (``direction``:
 ``extension`` pulls it dorsally, away from the palm; ``flexion`` palmar) rises at ``rate_n_s``
 at ``attach_fraction`` of the phalanx length. The finger "gives way" when any of its joints
 has moved ``give_way_deg`` from where it started; ``max_held_force_n`` is the pull at that
@@ -68,7 +68,9 @@ def run_trial(config, trial, seed, trial_dir):
         r.step_hooks.append(pull)
         r.channel_hooks["pull_n"] = lambda rr: state["F"]
         duration = prm["settle_s"] + prm["max_force_n"] / prm["rate_n_s"] + 0.5
-        tr = r.run([Keyframe(a0, duration, powered=False)])
+        # the finger under test is unpowered; the rest of the hand holds its pose
+        powered = np.array([not n.startswith(f + "_") for n in kin.ACTUATOR_NAMES])
+        tr = r.run([Keyframe(a0, duration, powered=powered)])
     q = tr["q"][:, joints]
     t = tr["t"]
     before = t <= prm["settle_s"]

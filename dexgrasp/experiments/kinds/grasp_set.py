@@ -1,0 +1,131 @@
+"""Grasp-set experiments: every posture of a library through a validation protocol.
+
+``feix_taxonomy.yaml`` runs the 33 Feix postures, ``daily_objects.yaml`` the everyday-object
+postures. One trial per posture file (parallel over ``--workers``); each records the protocol's
+result (pass, reasons, drift, rotation, penetration, contacts, epsilon) and a picture of the
+grasped state. The report lays the pictures out like the paper's Fig. 7a: a grid by Feix
+number, coloured by category (power blue, intermediate green, precision orange).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
+
+PARAMS = {
+    "library": (str, "grasp_library/feix", "posture folder (relative to the repository)"),
+    "files": (list, [], "posture files to run (default: every *.yaml in the folder)"),
+    "protocol": (str, "dexgrasp", "validation protocol: dexgrasp, dexgraspbench, dexgraspnet2, "
+                                  "hard"),
+    "render": (bool, True, "save a picture of each grasped state"),
+    "image_px": (int, 240, "picture size [px]", 64, 1024),
+}
+CATEGORY_RGB = {"power": (0.75, 0.85, 1.0), "intermediate": (0.78, 0.95, 0.78),
+                "precision": (1.0, 0.86, 0.70)}
+
+
+def _root() -> Path:
+    return Path(__file__).resolve().parents[3]
+
+
+def _files(config) -> list[Path]:
+    prm = config["params"]
+    if prm["files"]:
+        return [Path(f) if Path(f).is_absolute() else _root() / f for f in prm["files"]]
+    d = Path(prm["library"])
+    d = d if d.is_absolute() else _root() / d
+    return sorted(d.glob("*.yaml"))
+
+
+def make_trials(config):
+    return [TrialSpec(trial_id=f.stem, params={"file": str(f)}) for f in _files(config)]
+
+
+def run_trial(config, trial, seed, trial_dir):
+    from dexgrasp.grasping.check import check_posture
+    from dexgrasp.library.posture import load_posture
+    prm = config["params"]
+    posture = load_posture(trial.params["file"])
+    res, r = check_posture(posture, prm["protocol"], keep_open=True)
+    artifacts = []
+    try:
+        if prm["render"]:
+            from dexgrasp.grasping.check import OBJECT_HEIGHT_M
+            from dexgrasp.sim.camera import save_png, snapshot
+            img = snapshot(r.cid, [0, 0, OBJECT_HEIGHT_M], width=prm["image_px"],
+                           height=prm["image_px"])
+            artifacts.append(str(save_png(img, Path(trial_dir) / "grasp.png")))
+    finally:
+        r.close()
+    d = res.to_dict()
+    d.update(category=posture.feix.category, name=posture.feix.name)
+    return {"passed": res.passed, "reason": "; ".join(res.reasons) or None, "metrics": d,
+            "artifacts": artifacts}
+
+
+def summarize(config, records):
+    ok = [r for r in records if r.get("status") == "ok"]
+    by_cat: dict[str, list[int]] = {}
+    for r in ok:
+        c = r["metrics"].get("category", "?")
+        by_cat.setdefault(c, [0, 0])
+        by_cat[c][0] += bool(r["passed"])
+        by_cat[c][1] += 1
+    return {"protocol": config["params"]["protocol"],
+            "passed": sum(bool(r["passed"]) for r in ok), "total": len(records),
+            "by_category": {k: f"{v[0]}/{v[1]}" for k, v in sorted(by_cat.items())},
+            "failures": {r["trial_id"]: r.get("reason") for r in records if not r["passed"]},
+            "median_epsilon": float(np.median([r["metrics"]["epsilon"] for r in ok
+                                               if r["metrics"].get("epsilon") is not None]))
+            if ok else None}
+
+
+def plots(config, records, run_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.image as mpimg
+    import matplotlib.pyplot as plt
+    recs = sorted(records, key=lambda r: (r.get("metrics", {}).get("feix_id") or 999,
+                                          r["trial_id"]))
+    if not recs:
+        return []
+    cols = 6
+    rows = int(np.ceil(len(recs) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(2.1 * cols, 2.45 * rows), squeeze=False)
+    for ax, rec in zip(axes.flat, recs, strict=False):
+        m = rec.get("metrics", {})
+        ax.set_facecolor(CATEGORY_RGB.get(m.get("category"), (0.9, 0.9, 0.9)))
+        art = rec.get("artifacts") or []
+        if art and (Path(run_dir) / art[0]).exists():
+            ax.imshow(mpimg.imread(Path(run_dir) / art[0]))
+        eps = m.get("epsilon")
+        drift = m.get("drift_mm")
+        ax.set_title(f"{m.get('feix_id', '')} {m.get('name', rec['trial_id'])}"[:26], fontsize=7)
+        ax.set_xlabel(f"{'PASS' if rec.get('passed') else 'FAIL'}  drift "
+                      f"{'-' if drift is None else f'{drift:.0f}'} mm  eps "
+                      f"{'-' if eps is None else f'{eps:.3f}'}", fontsize=6,
+                      color="green" if rec.get("passed") else "red")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        for s in ax.spines.values():
+            s.set_edgecolor(CATEGORY_RGB.get(m.get("category"), (0.5, 0.5, 0.5)))
+            s.set_linewidth(4)
+    for ax in list(axes.flat)[len(recs):]:
+        ax.axis("off")
+    fig.suptitle(f"{config.get('name', '')}: blue power, green intermediate, orange precision "
+                 f"(cf. paper Fig. 7a)", fontsize=9)
+    fig.tight_layout()
+    path = Path(run_dir) / "grasp_grid.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [("Grasps by Feix number", path)]
+
+
+KIND = register(ExperimentKind(
+    name="grasp_set", params_schema=PARAMS, make_trials=make_trials, run_trial=run_trial,
+    summarize=summarize, plots=plots,
+    description="Every posture of a grasp library through a validation protocol."),
+    replace=True)
