@@ -25,7 +25,13 @@ demo: $(STAMP)
 	$(DEX) hand workspace --samples 20000 --seed 0 -o $(OUT)/workspace > $(OUT)/workspace.txt
 	$(DEX) hand render --view iso -o $(OUT)/open_hand.png
 	$(DEX) hand export --format urdf -o $(OUT)/urdf
-	@echo "demo outputs written to $(OUT)/ (workspace plots in $(OUT)/workspace/)"
+	@for e in fingertip_force finger_passive_load hand_payload; do \
+	  rm -rf $(OUT)/runs/$$e; \
+	  $(DEX) run experiment experiments/$$e.yaml --out $(OUT)/runs/$$e --workers $(WORKERS) \
+	    || exit $$?; \
+	done
+	@echo "demo outputs written to $(OUT)/: hand figures (*.txt, *.png, workspace/, urdf/)"
+	@echo "experiment reports: $(OUT)/runs/*/report.html (and report.md)"
 
 test: $(STAMP)
 	$(PY) -m pytest -n $(WORKERS) -q

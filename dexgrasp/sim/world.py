@@ -31,6 +31,10 @@ class WorldConfig:
     spinning_friction, rolling_friction: torsional and rolling friction coefficients [m].
     restitution: 0 (no bounce).
     contact_erp, joint_erp: error reduction of contacts and of joint constraints.
+    collision_margin_m: Bullet's convex-shape margin [m] for base bodies (the palm and the
+        objects; PyBullet ignores it on multibody links, which keep 1 mm). The default 1 mm per
+        shape would make an object touch 2 mm early; 0.1 mm keeps python-fcl's and PyBullet's
+        contact geometry within ~1 mm of each other.
     """
 
     time_step_s: float = 1e-3
@@ -42,6 +46,7 @@ class WorldConfig:
     restitution: float = 0.0
     contact_erp: float = 0.2
     joint_erp: float = 0.2
+    collision_margin_m: float = 1e-4
     overrides: tuple = field(default=(), compare=False)
 
     def with_overrides(self, overrides: dict | None) -> WorldConfig:
@@ -91,7 +96,7 @@ class World:
             p.changeDynamics(body, link, lateralFriction=mu,
                              spinningFriction=c.spinning_friction,
                              rollingFriction=c.rolling_friction, restitution=c.restitution,
-                             physicsClientId=self.cid)
+                             collisionMargin=c.collision_margin_m, physicsClientId=self.cid)
 
     def add_box(self, half_extents, pos, *, mass: float = 0.0, rgba=(0.6, 0.6, 0.65, 1),
                 quat=(0, 0, 0, 1)) -> int:

@@ -39,6 +39,9 @@ PARAMS = {
     "sensor_window_s": (float, 0.01, "[s] moving-average window of the force sensor", 0.0, 1.0),
     "record_hz": (float, 500.0, "[Hz] recording rate", 10.0, 1000.0),
     "target_n": (float, 6.0, "[N] paper figure: peak force above this in every cycle"),
+    "thumb_out": (dict, {"thumb_abd": 60.0, "thumb_cmc": 95.0},
+                  "[deg] thumb actuators that park the thumb out of the finger's way (it lies "
+                  "in front of the index in the open pose)"),
 }
 
 
@@ -52,7 +55,7 @@ def run_trial(config, trial, seed, trial_dir):
     with rollout_from_config(config, record_hz=prm["record_hz"]) as r:
         kin = r.kin
         contact = kin.actuator_vector({f"{f}_mcp": prm["contact_mcp_deg"],
-                                       f"{f}_pip": prm["contact_pip_deg"]})
+                                       f"{f}_pip": prm["contact_pip_deg"], **prm["thumb_out"]})
         tip = kin.forward_actuators(contact)[f"{f}_tip"][:3, 3]
         # the pad's normal at the contact pose points along the tip frame's +x
         n = kin.forward_actuators(contact)[f"{f}_tip"][:3, 0]
@@ -68,12 +71,14 @@ def run_trial(config, trial, seed, trial_dir):
                                                         physicsClientId=rr.cid))
         r.channel_hooks["plate_force_n"] = sensor
         from dexgrasp.sim.rollout import Keyframe
-        press = kin.actuator_vector({f"{f}_mcp": prm["command_mcp_deg"],
-                                     f"{f}_pip": prm["command_pip_deg"]})
+        park = kin.actuator_vector(prm["thumb_out"])
+        r.set_pose(park)
+        press = park + kin.actuator_vector({f"{f}_mcp": prm["command_mcp_deg"],
+                                            f"{f}_pip": prm["command_pip_deg"]})
         kfs = []
         for c in range(prm["cycles"]):
             kfs += [Keyframe(press, prm["press_s"], label=f"press{c}"),
-                    Keyframe(np.zeros(16), prm["return_s"], label=f"return{c}")]
+                    Keyframe(park, prm["return_s"], label=f"return{c}")]
         tr = r.run(kfs)
     t = tr["t"]
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 1.0

@@ -35,6 +35,8 @@ PARAMS = {
     "give_way_deg": (float, 3.0, "[deg] joint motion that counts as giving way", 0.1, 45.0),
     "settle_s": (float, 0.3, "[s] settle after posing, before the pull", 0.0, 5.0),
     "paper_n": (float, 65.0, "[N] the paper's figure (about 65 N)"),
+    "thumb_out": (dict, {"thumb_abd": 60.0, "thumb_cmc": 95.0},
+                  "[deg] thumb actuators that park the thumb out of the finger's way"),
 }
 
 
@@ -48,7 +50,8 @@ def run_trial(config, trial, seed, trial_dir):
     from dexgrasp.sim.rollout import Keyframe
     with rollout_from_config(config, record_hz=200.0) as r:
         kin = r.kin
-        a0 = kin.actuator_vector({f"{f}_mcp": sc["mcp_deg"], f"{f}_pip": sc["pip_deg"]})
+        a0 = kin.actuator_vector({f"{f}_mcp": sc["mcp_deg"], f"{f}_pip": sc["pip_deg"],
+                                  **prm["thumb_out"]})
         r.set_pose(a0)
         link = r.hand.link_index[f"{f}_middle"]
         L2 = kin.spec.finger.lengths[1]

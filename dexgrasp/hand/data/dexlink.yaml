@@ -61,8 +61,8 @@ mounts:
   middle: {xyz_mm: [0.0, 9.5, 92.0], rpy_deg: [0.0, 0.0, 0.0]}
   ring:   {xyz_mm: [0.0, -9.5, 85.0], rpy_deg: [0.0, 0.0, 0.0]}
   little: {xyz_mm: [0.0, -28.5, 77.0], rpy_deg: [0.0, 0.0, 0.0]}
-  thumb:  {xyz_mm: [25.5, 36.0, 20.0], rpy_deg: [0.0, -2.0, -90.0]}
-  source: "[derived] x = 0: the MCP axes on the palm's mid-plane; y: 19 mm finger pitch (17 mm width + 2 mm gap), centred on the palm; z: Buchholz et al. 1992 metacarpal length differences (above) from the 92 mm palm. Thumb [design]: CMC on the radial-palmar corner near the wrist as in the human hand, its axis 25.5 mm palmar of the palm mid-plane so the thumb (16 mm thick) clears the palm face (x = 17 mm) when it flexes across it; in the open pose it lies along the index side, tilted 2 deg radially (z axis = unit(0, tan 2, 1)), flexing ulnar (x axis = -y palm, orthogonalised). Checked collision-free with python-fcl over its flexion range; gives 190 x 86 x 55 mm"
+  thumb:  {xyz_mm: [27.0, 36.0, 20.0], rpy_deg: [0.0, -2.0, -90.0]}
+  source: "[derived] x = 0: the MCP axes on the palm's mid-plane; y: 19 mm finger pitch (17 mm width + 2 mm gap), centred on the palm; z: Buchholz et al. 1992 metacarpal length differences (above) from the 92 mm palm. Thumb [design]: CMC on the radial-palmar corner near the wrist as in the human hand, its axis 27 mm palmar of the palm mid-plane so the thumb (16 mm thick) clears the palm face (x = 17 mm) by 1.7 mm when it flexes across it (more than the 1.1 mm that PyBullet's collision margins take); in the open pose it lies along the index side, tilted 2 deg radially (z axis = unit(0, tan 2, 1)), flexing ulnar (x axis = -y palm, orthogonalised). Checked collision-free with python-fcl over its flexion range; gives 190 x 86 x 55 mm"
 
 thumb:
   metacarpal_mm: 47.7
