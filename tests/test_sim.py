@@ -60,14 +60,22 @@ def test_self_collision_is_physical_between_non_adjacent_links_only():
 
 def test_blow_up_ends_the_trial_with_a_reason_not_an_exception():
     with Rollout(KIN) as r:
-        link = r.hand.link_index["index_distal"]
+        box = r.add_object("box", r.world.add_box([0.01] * 3, [0.2, 0.0, 0.1], mass=0.01))
 
-        def kick(rr, t):
-            p.applyExternalForce(rr.hand.body_id, link, [0, 0, -5e7], [0, 0, 0.19],
-                                 p.WORLD_FRAME, physicsClientId=rr.cid)
-        r.step_hooks.append(kick)
-        tr = r.run([Keyframe(np.zeros(16), 0.5, powered=False)])
-    assert tr.status == "failed" and tr.reason
+        def fling(rr, t):
+            p.applyExternalForce(box, -1, [1e3, 0, 0], [0.2, 0, 0.1], p.WORLD_FRAME,
+                                 physicsClientId=rr.cid)
+        r.step_hooks.append(fling)
+        tr = r.run([Keyframe(np.zeros(16), 0.5)])
+    assert tr.status == "failed" and "flung" in tr.reason
+    with Rollout(KIN) as r:
+        def corrupt(rr, t):
+            if t > 0.05:
+                p.resetJointState(rr.hand.body_id, rr.hand.joint_indices[5], float("nan"),
+                                  physicsClientId=rr.cid)
+        r.step_hooks.append(corrupt)
+        tr = r.run([Keyframe(np.zeros(16), 0.3)])
+    assert tr.status == "failed" and "non-finite" in tr.reason
 
 
 def _config(kind, **params):
