@@ -11,3 +11,8 @@ params:
   start_fraction: 0.2
   end_fraction: 0.7
   duration_s: 2.0           # [s]
+world:
+  overrides:
+    # a motor-level test in free motion: with 2 mm between fingers, a step on one finger's
+    # abduction servo would otherwise run it into its neighbour (reported in the manifest)
+    self_collision: false

@@ -122,7 +122,8 @@ class Rollout:
         base = np.eye(4) if base_pose is None else np.asarray(base_pose, dtype=float)
         self.hand = load_hand(self.cid, _cached_urdf(kin.spec), base_pose=base,
                               fixed_base=fixed_base,
-                              self_collision_pairs=_collision_pairs(kin.spec))
+                              self_collision_pairs=_collision_pairs(kin.spec)
+                              if self.world.config.self_collision else None)
         self.world.set_contact_properties(self.hand.body_id,
                                           [-1] + list(range(p.getNumJoints(
                                               self.hand.body_id, physicsClientId=self.cid))))

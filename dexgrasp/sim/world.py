@@ -35,6 +35,8 @@ class WorldConfig:
         objects; PyBullet ignores it on multibody links, which keep 1 mm). The default 1 mm per
         shape would make an object touch 2 mm early; 0.1 mm keeps python-fcl's and PyBullet's
         contact geometry within ~1 mm of each other.
+    self_collision: non-adjacent hand links collide with each other (the fcl checker's
+        pairs). A motor-level experiment in free motion may switch it off by a named override.
     """
 
     time_step_s: float = 1e-3
@@ -47,6 +49,7 @@ class WorldConfig:
     contact_erp: float = 0.2
     joint_erp: float = 0.2
     collision_margin_m: float = 1e-4
+    self_collision: bool = True
     overrides: tuple = field(default=(), compare=False)
 
     def with_overrides(self, overrides: dict | None) -> WorldConfig:
