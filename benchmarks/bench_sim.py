@@ -8,7 +8,8 @@ Run: ``python benchmarks/bench_sim.py [--steps 3000] [--skip-experiments] [--jso
    same joint-motor commands). Target (issue 3): ratio >= 0.85.
 2. Wall time of each shipped experiment (``--workers 1``).
 3. Speed-up of ``--workers 2`` over ``--workers 1`` on the 16-trial step-response experiment.
-   Target: >= 1.7x. All in one run, so the ratios compare like with like.
+   Target: >= 1.7x. All in one run, so the ratios compare like with like; the load average is
+   recorded, since a wall-clock speed-up needs idle cores.
 """
 
 from __future__ import annotations
@@ -57,16 +58,18 @@ def motor_layer_overhead(steps: int) -> dict:
     state = p.saveState(physicsClientId=r.cid)
     dt = r.world.dt
     t_full, t_plain = [], []
-    for _ in range(3):  # interleaved, best of three: the machine's load drifts
+    # interleaved, best of three, on this process's CPU time (time.process_time): the loop is
+    # single-threaded, so CPU time is what it costs, whatever else the machine runs
+    for _ in range(3):
         p.restoreState(stateId=state, physicsClientId=r.cid)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         tr = r.run([Keyframe(close, steps * dt)])
-        t_full.append(time.perf_counter() - t0)
+        t_full.append(time.process_time() - t0)
         p.restoreState(stateId=state, physicsClientId=r.cid)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(steps):
             p.stepSimulation(physicsClientId=r.cid)
-        t_plain.append(time.perf_counter() - t0)
+        t_plain.append(time.process_time() - t0)
     t_full, t_plain = min(t_full), min(t_plain)
     r.close()
     return {"steps": steps, "contacts": n_contacts, "status": tr.status,
@@ -94,7 +97,8 @@ def main(argv=None) -> dict:
     ap.add_argument("--skip-experiments", action="store_true")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
-    res = {"motor_layer": motor_layer_overhead(args.steps), "cpu_count": os.cpu_count()}
+    res = {"motor_layer": motor_layer_overhead(args.steps), "cpu_count": os.cpu_count(),
+           "load_average_at_start": os.getloadavg()}
     if not args.skip_experiments:
         res["experiment_wall_s_workers1"] = {
             n: run_experiment(n, 1) for n in ("fingertip_force", "finger_passive_load",

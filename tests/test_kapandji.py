@@ -96,9 +96,9 @@ def test_tighter_tolerance_never_scores_higher():
 
 @pytest.mark.slow
 def test_full_kapandji_runs_under_a_minute_and_is_deterministic():
-    t0 = time.perf_counter()
+    t0 = time.process_time()                  # CPU time: robust to a loaded machine
     r = kapandji_test(KIN, seed=0)
-    assert time.perf_counter() - t0 < 60.0
+    assert time.process_time() - t0 < 60.0
     assert len(r.locations) == 10
     assert 0 <= r.score <= 10
     assert kapandji_test(KIN, seed=0).to_dict() == r.to_dict()

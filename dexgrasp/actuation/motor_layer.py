@@ -90,6 +90,10 @@ class MotorLayer:
                                    self.worm.eta_reverse, self.worm.holding_torque_nm)
         hold = np.where(self.has_worm, worm_hold, self.motor.backdrive_torque())
         self.hold_torque = np.where(self.is_servo, self.servo_stall, hold)
+        self._stage = np.where(self.has_worm, self.worm.ratio * self.worm.eta_forward, 1.0)
+        self._r_total = self.motor.resistance_ohm + self.bridge.drop_ohm
+        self._v_fric = self.motor.kt * self.motor.no_load_current_a * self._r_total
+        self._ke_ratio = self.motor.ke * self.ratio
         self.lo = np.array([a.min for a in acts])
         self.hi = np.array([a.max for a in acts])
         self.powered = np.full(16, bool(powered))
@@ -161,14 +165,10 @@ class MotorLayer:
         w_motor = a_dot * self.ratio
         v_drive = self.bridge.drive_voltage(duty)
         i = self.motor.current(v_drive, w_motor, self.bridge)
-        stage = np.where(self.has_worm, self.worm.ratio * self.worm.eta_forward, 1.0)
         # stall torque at this duty (speed 0), and the no-load speed, in actuator space
-        stall = np.abs(self.motor.output_torque(
-            v_drive / (self.motor.resistance_ohm + self.bridge.drop_ohm))) * stage
+        stall = np.abs(self.motor.output_torque(v_drive / self._r_total)) * self._stage
         s = np.sign(v_drive)
-        v_nl = np.where(s != 0, (v_drive - s * self.motor.kt * self.motor.no_load_current_a *
-                                 (self.motor.resistance_ohm + self.bridge.drop_ohm)) /
-                        (self.motor.ke * self.ratio), 0.0)
+        v_nl = np.where(s != 0, (v_drive - s * self._v_fric) / self._ke_ratio, 0.0)
         v_nl = np.where(np.sign(v_nl) == s, v_nl, 0.0)
         # the operating point on the torque-speed line for the load the drive carried in the
         # last step (quasi-static: the rotor's ~50 ms mechanical time constant is neglected)

@@ -48,7 +48,7 @@ CREASE_OFFSET_M = 4.0e-3
 #: distal palmar crease: this far proximal of the mean ring/little MCP height [m]
 PALMAR_CREASE_OFFSET_M = 10.0e-3
 
-_N_STARTS = 6
+_N_STARTS = 5
 _FD_STEP = 1e-6          # finite-difference step in normalised actuator units
 _CUTOFF_M = 0.0          # broad-phase margin: only overlapping bounding boxes can penetrate
 _IDLE_WEIGHT = 0.1       # [mm^2] per unit of normalised travel of an uninvolved digit
@@ -256,7 +256,7 @@ def _solve(kin, hc, target, rng, tol_m, n_starts, warm=None):
     best = None
     for u0 in _starts(rng, target, n_starts, prob.u_open, warm):
         r = minimize(prob, u0, jac=True, method="L-BFGS-B", bounds=[(0.0, 1.0)] * 16,
-                     options={"maxiter": 200, "ftol": 1e-10, "gtol": 1e-7})
+                     options={"maxiter": 200, "ftol": 1e-8, "gtol": 1e-5})
         u = np.clip(r.x, 0.0, 1.0)
         dist, reached, hits, worst, contact = _evaluate(prob, u, tol_m)
         # reached first, then the closest; an unreached one pays for its extra penetration

@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 import pybullet as p
 
+from dexgrasp.actuation.motor_layer import HOLD
 from dexgrasp.hand.names import ACTUATOR_NAMES, JOINT_NAMES, LONG_FINGERS
 
 __all__ = ["HandDrive", "PRIMARY_JOINT"]
@@ -128,7 +129,6 @@ class HandDrive:
         v_j = r * drive.v_target
         v_j[_MCP_A] += r_phi * phid
         f_j = drive.f_max / np.abs(r)
-        from dexgrasp.actuation.motor_layer import HOLD
         holding = drive.mode == HOLD
         q_p = q[_PRIM]
         self._held_q = np.where(holding, np.where(np.isnan(self._held_q), q_p, self._held_q),

@@ -1,9 +1,10 @@
 """Finger passive load (paper Fig. 6c): motors unpowered, a rising pull on the middle phalanx.
 
 The hand is held fixed; the finger is posed (``mcp_deg``, ``pip_deg`` actuator angles), its
-motors are switched off (the other fingers keep holding their pose), and a force perpendicular to the middle phalanx (``direction``:
-``extension`` pulls it dorsally, away from the palm; ``flexion`` palmar) rises at ``rate_n_s``
-at ``attach_fraction`` of the phalanx length. The finger "gives way" when any of its joints
+motors are switched off (the other fingers keep holding their pose), and a force
+perpendicular to the middle phalanx (``direction``: ``extension`` pulls it dorsally, away from
+the palm; ``flexion`` palmar) rises at ``rate_n_s`` at ``attach_fraction`` of the phalanx
+length. The finger "gives way" when any of its joints
 has moved ``give_way_deg`` from where it started; ``max_held_force_n`` is the pull at that
 moment (or the largest pull applied if it never gives way). What holds is the model: a
 self-locking worm up to its tooth strength, a spur gearbox up to its friction, a joint at its
