@@ -2,6 +2,7 @@
 
 from dexgrasp.experiments.kinds import (  # noqa: F401
     fingertip_force,
+    grasp_set,
     passive_load,
     payload,
     step_response,

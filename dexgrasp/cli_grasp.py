@@ -1,0 +1,60 @@
+"""``dexgrasp library check``: run the validation rollout on posture files, one by one.
+
+Registered on the ``library`` group of :mod:`dexgrasp.cli_library`. Prints one line per
+posture (or JSON with ``--json``: per posture ``{file, passed, reasons, drift_mm,
+rotation_deg, penetration_mm, epsilon, ...}``); exit 0 when all pass, 1 when any fails, 2 on
+bad input.
+"""
+
+from __future__ import annotations
+
+import json
+
+import click
+
+from dexgrasp.cli_library import library_group
+
+__all__ = ["library_check"]
+
+
+@library_group.command("check")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--protocol", default="dexgrasp", show_default=True,
+              type=click.Choice(["dexgrasp", "dexgraspbench", "dexgraspnet2", "hard"]),
+              help="Validation protocol (see grasp_library/README.md).")
+@click.option("--render", type=click.Path(file_okay=False), default=None,
+              help="Also save a picture of each grasped state into this folder.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def library_check(files, protocol, render, as_json):
+    """Validate POSTURE_FILE... in simulation (collision check, contacts, disturbances)."""
+    from pathlib import Path
+
+    from dexgrasp.grasping.check import OBJECT_HEIGHT_M, check_posture
+    from dexgrasp.library.posture import load_posture
+    postures = [load_posture(f) for f in files]  # every file valid before any rollout
+    out, failed = [], 0
+    for f, post in zip(files, postures, strict=True):
+        res, r = check_posture(post, protocol, keep_open=True)
+        try:
+            if render:
+                from dexgrasp.sim.camera import save_png, snapshot
+                img = snapshot(r.cid, [0, 0, OBJECT_HEIGHT_M])
+                save_png(img, Path(render) / f"{Path(f).stem}.png")
+        finally:
+            r.close()
+        d = res.to_dict()
+        d["file"] = f
+        out.append(d)
+        failed += not res.passed
+        if not as_json:
+            fmt = (lambda v, u: "-" if v is None else f"{v:.1f} {u}")  # noqa: E731
+            click.echo(f"{'PASS' if res.passed else 'FAIL'}  {f}  drift {fmt(res.drift_mm, 'mm')}"
+                       f"  rot {fmt(res.rotation_deg, 'deg')}  pen "
+                       f"{fmt(res.penetration_mm, 'mm')}  eps "
+                       f"{'-' if res.epsilon is None else f'{res.epsilon:.4f}'}")
+            for why in res.reasons:
+                click.echo(f"      {why}")
+    if as_json:
+        click.echo(json.dumps(out, indent=2, default=str))
+    if failed:
+        raise click.exceptions.Exit(1)

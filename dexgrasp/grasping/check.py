@@ -1,0 +1,253 @@
+"""Run one posture through a validation protocol (see :mod:`dexgrasp.grasping.protocol`).
+
+``check_posture(posture, protocol)`` builds the scene (object at the world origin, hand on the
+virtual arm at the posture's pose), runs the staged keyframes through the motor layer, and
+returns a :class:`PostureResult` with ``passed``, every failure ``reason``, drift, rotation,
+penetration, contacts and grasp quality. Frames: world z up; the object frame is its URDF's
+(bounding-box centre, see objects/README.md); drift and rotation are measured in the palm
+frame, so a grasp that holds while the arm sags still passes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from functools import lru_cache
+
+import numpy as np
+import pybullet as p
+
+from dexgrasp.grasping.protocol import Protocol, get_protocol
+
+__all__ = ["PostureResult", "check_posture", "OBJECT_HEIGHT_M"]
+
+OBJECT_HEIGHT_M = 0.5   # the object's origin in the world [m] (free space, no table)
+CONTACT_FORCE_N = 1e-3  # a link "touches" when its summed normal force exceeds this [N]
+
+
+@dataclass
+class PostureResult:
+    """Outcome of a validation rollout; lengths in mm, angles in degrees (as reported)."""
+
+    file: str
+    feix_id: int | None
+    object: str
+    protocol: str
+    passed: bool = False
+    reasons: list[str] = field(default_factory=list)
+    drift_mm: float | None = None
+    rotation_deg: float | None = None
+    penetration_mm: float | None = None
+    self_collisions: list = field(default_factory=list)
+    contact_links: dict[str, float] = field(default_factory=dict)
+    epsilon: float | None = None
+    gws_volume: float | None = None
+    per_direction: dict = field(default_factory=dict)
+    max_current_a: float | None = None
+    lift_rise_mm: float | None = None
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def _rot_deg(Ra, Rb) -> float:
+    c = (np.trace(Ra.T @ Rb) - 1.0) / 2.0
+    return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+
+
+def _object_in_palm(r, body) -> np.ndarray:
+    from dexgrasp.sim.pybullet_hand import pose_to_matrix
+    pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)
+    return np.linalg.inv(r.link_poses()["palm"]) @ pose_to_matrix(pos, quat)
+
+
+def _contacts(r, body):
+    links, pts, nrm = {}, [], []
+    names = {v: k for k, v in r.hand.link_index.items()}
+    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+        if c[9] <= 0:
+            continue
+        name = names.get(c[3], str(c[3]))
+        links[name] = links.get(name, 0.0) + c[9]
+        pts.append(c[6])                    # on the object
+        nrm.append(-np.asarray(c[7]))       # contactNormalOnB points B -> A; into the object
+    return links, np.array(pts).reshape(-1, 3), np.array(nrm).reshape(-1, 3)
+
+
+_HC: dict[int, tuple] = {}
+
+
+def _hand_collision(spec):
+    from dexgrasp.collision.self_collision import HandCollision
+    hit = _HC.get(id(spec))
+    if hit is None or hit[0] is not spec:
+        hit = _HC[id(spec)] = (spec, HandCollision(spec))
+    return hit[1]
+
+
+@lru_cache(maxsize=128)
+def _object_mesh(name: str):
+    """The object's collision geometry (its convex parts joined) in the object frame [m]."""
+    import trimesh
+
+    from dexgrasp.objects.catalog import object_urdf
+    folder = object_urdf(name).parent
+    parts = [trimesh.load(f, force="mesh") for f in sorted(folder.glob("collision*.obj"))]
+    return trimesh.util.concatenate(parts) if len(parts) > 1 else parts[0]
+
+
+def _penetration_mm(r, obj_name, body) -> tuple[float, list]:
+    """Deepest hand-object penetration [mm] and non-adjacent self-collisions (python-fcl)."""
+    from dexgrasp.sim.pybullet_hand import pose_to_matrix
+    hc = _hand_collision(r.kin.spec)
+    world = r.link_poses()
+    palm_inv = np.linalg.inv(world["palm"])
+    poses = {k: palm_inv @ v for k, v in world.items()}
+    selfc = [(c.link_a, c.link_b, round(c.depth * 1e3, 3)) for c in hc.check(poses)]
+    pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)
+    T_obj = palm_inv @ pose_to_matrix(pos, quat)
+    mesh = _object_mesh(obj_name)
+    depth = max((hc.penetration(link, poses[link], mesh, T_obj) for link in hc.links),
+                default=0.0)
+    return float(depth * 1e3), selfc
+
+
+def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
+                  world_config=None, keep_open: bool = False):
+    """Validate ``posture`` (a :class:`dexgrasp.library.posture.Posture`). Never raises on a
+    physics failure: the result says why it failed. With ``keep_open`` the rollout is returned
+    too (for rendering) and the caller closes it."""
+    from dexgrasp.kinematics import HandKinematics
+    from dexgrasp.objects.catalog import load_catalog, object_urdf
+    from dexgrasp.sim.rollout import Keyframe, Rollout
+    from dexgrasp.sim.world import WorldConfig
+
+    proto = get_protocol(protocol) if isinstance(protocol, str) else protocol
+    kin = kin or HandKinematics.default()
+    cfg = (world_config or WorldConfig()).with_overrides(dict(proto.world_overrides))
+    spec = load_catalog()[posture.object]
+    feix = getattr(posture, "feix", None)
+    res = PostureResult(str(getattr(posture, "path", "")), getattr(feix, "id", None),
+                        posture.object, proto.name)
+    T_w_obj = np.eye(4)
+    T_w_obj[2, 3] = OBJECT_HEIGHT_M
+    T_w_palm = T_w_obj @ posture.hand_pose_T_object_palm
+    T_start = T_w_palm.copy()
+    T_start[:3, 3] = T_w_palm[:3, :3] @ posture.approach_offset + T_w_palm[:3, 3]
+    r = Rollout(kin, world_config=cfg, base_pose=T_start, fixed_base=False, record_hz=100.0)
+    if not proto.gravity:
+        p.setGravity(0, 0, 0, physicsClientId=r.cid)
+    try:
+        body = p.loadURDF(str(object_urdf(posture.object)), T_w_obj[:3, 3].tolist(),
+                          physicsClientId=r.cid)
+        r.world.set_contact_properties(body, [-1])
+        r.add_object(posture.object, body)
+        fix = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
+                                 T_w_obj[:3, 3].tolist(), physicsClientId=r.cid)
+        kf = posture.keyframes
+        r.set_pose(kf[0].actuators)
+        frames = []
+        for i, k in enumerate(kf):
+            wrist = T_w_palm if i == 0 else None
+            move = min(posture.approach_duration_s, k.duration_s) if i == 0 else k.duration_s
+            frames.append(Keyframe(k.actuators, k.duration_s, move_s=move, wrist=wrist,
+                                   label=k.stage))
+        tr = r.run(frames)
+        if tr.status != "ok":
+            res.reasons.append(f"rollout: {tr.reason}")
+            return (res, r) if keep_open else res
+        p.removeConstraint(fix, physicsClientId=r.cid)
+        squeeze = kf[-1].actuators
+        tr = r.run([Keyframe(squeeze, proto.settle_s, label="settle")])
+        if tr.status != "ok":
+            res.reasons.append(f"settle: {tr.reason}")
+            return (res, r) if keep_open else res
+        res.max_current_a = float(np.abs(tr["current_a"]).max())
+        links, pts, nrm = _contacts(r, body)
+        res.contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
+        res.epsilon, res.gws_volume = _quality(pts, nrm, cfg.friction, _object_com(r, body))
+        res.penetration_mm, res.self_collisions = _penetration_mm(r, posture.object, body)
+        if res.penetration_mm > proto.max_penetration_mm:
+            res.reasons.append(f"penetration {res.penetration_mm:.2f} mm > "
+                               f"{proto.max_penetration_mm:g} mm")
+        if proto.check_self_collision and res.self_collisions:
+            res.reasons.append("self-collision: " + ", ".join(f"{a}-{b}" for a, b, _ in
+                                                               res.self_collisions))
+        if proto.check_contacts:
+            for vf in posture.expected_contacts:
+                touching = [ln for ln in vf.links if links.get(ln, 0.0) > CONTACT_FORCE_N]
+                if len(touching) < vf.min:
+                    res.reasons.append(f"VF{vf.vf}: {len(touching)} of {list(vf.links)} touch "
+                                       f"the object, need {vf.min}")
+        if proto.lift_m > 0:
+            _lift(r, body, squeeze, proto, res)
+        else:
+            _disturb(r, body, squeeze, proto, res, spec.mass_kg)
+        res.passed = not res.reasons
+        return (res, r) if keep_open else res
+    finally:
+        if not keep_open:
+            r.close()
+
+
+def _quality(pts, nrm, mu, com):
+    """Ferrari-Canny epsilon (L1) and GWS volume of the contacts (None when unavailable)."""
+    try:
+        from dexgrasp.metrics.grasp_quality import contacts_from_points, grasp_quality
+    except ImportError:  # pragma: no cover - metrics package missing
+        return None, None
+    if len(pts) == 0:
+        return 0.0, 0.0
+    merged = contacts_from_points(pts, nrm)
+    q = grasp_quality(merged.points, merged.normals, mu, com)
+    return q.epsilon_l1, q.volume_l1
+
+
+def _object_com(r, body) -> np.ndarray:
+    pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)
+    return np.asarray(pos, dtype=float)
+
+
+def _disturb(r, body, squeeze, proto, res, mass_kg) -> None:
+    from dexgrasp.sim.rollout import Keyframe
+    base = r.save()
+    T0 = _object_in_palm(r, body)
+    force = proto.force_scale * mass_kg * 9.81
+    axes = {"x": 0, "y": 1, "z": 2}
+    worst_d, worst_r = 0.0, 0.0
+    for d in proto.directions:
+        r.restore(base)
+        vec = np.zeros(3)
+        vec[axes[d[1]]] = force if d[0] == "+" else -force
+
+        def push(rr, t, vec=vec):
+            pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=rr.cid)
+            p.applyExternalForce(body, -1, vec.tolist(), pos, p.WORLD_FRAME,
+                                 physicsClientId=rr.cid)
+        r.step_hooks = [push]
+        tr = r.run([Keyframe(squeeze, proto.disturb_s, label=f"disturb{d}")])
+        r.step_hooks = []
+        T1 = _object_in_palm(r, body)
+        drift = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3)
+        rot = _rot_deg(T0[:3, :3], T1[:3, :3])
+        ok = tr.status == "ok" and drift <= proto.max_drift_mm and rot <= proto.max_rotation_deg
+        res.per_direction[d] = {"drift_mm": round(drift, 3), "rotation_deg": round(rot, 3),
+                                "held": bool(ok)}
+        worst_d, worst_r = max(worst_d, drift), max(worst_r, rot)
+        if not ok:
+            why = tr.reason if tr.status != "ok" else f"drift {drift:.1f} mm, rot {rot:.1f} deg"
+            res.reasons.append(f"disturbance {d}: {why}")
+    res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
+
+
+def _lift(r, body, squeeze, proto, res) -> None:
+    from dexgrasp.sim.rollout import Keyframe
+    z0 = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)[0][2]
+    T = r.link_poses()["palm"].copy()
+    T[2, 3] += proto.lift_m
+    tr = r.run([Keyframe(squeeze, proto.lift_s, move_s=proto.lift_s, wrist=T, label="lift"),
+                Keyframe(squeeze, 0.5, label="hold")])
+    z1 = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)[0][2]
+    res.lift_rise_mm = round((z1 - z0) * 1e3, 3)
+    if tr.status != "ok" or z1 - z0 <= proto.min_rise_m:
+        res.reasons.append(f"lift: object rose {res.lift_rise_mm:.1f} mm, need > "
+                           f"{proto.min_rise_m * 1e3:.0f} mm")

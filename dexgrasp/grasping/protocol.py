@@ -1,0 +1,85 @@
+"""Validation protocols for a grasp posture: staged rollout, collision checks, disturbances.
+
+The default protocol, ``dexgrasp`` (documented in grasp_library/README.md):
+
+1. The object (its URDF from ``objects/``) is held fixed at the world origin; gravity is off, as
+   in DexGraspBench, because the disturbances below stand in for it. The palm starts at the
+   posture's ``hand_pose`` retreated by ``approach.offset_mm`` and, during the pregrasp stage,
+   moves in on the virtual arm. The staged keyframes (pregrasp, grasp, squeeze) run through the
+   motor layer at the rated supply; then the object is released and the grasp settles.
+2. Collision check with python-fcl at the grasped state: no contact between non-adjacent hand
+   links; hand-object penetration at most ``max_penetration_mm`` (1 mm), depth reported.
+3. The posture's expected contact links touch the object with non-zero normal force (each
+   virtual finger at least its ``min`` links), so a wrong grasp type cannot pass as a right one.
+4. Disturbance: a force of the object's weight (m g) along +x, -x, +y, -y, +z, -z of the world,
+   ``disturb_s`` each, every one from the same grasped state, the hand holding by its motor
+   layer; pass if the object stays within ``max_drift_mm`` and ``max_rotation_deg`` of its
+   grasped pose (in the palm frame) in every direction.
+5. Recorded beside the physics: contacts, forces, drift, motor currents, and the analytic grasp
+   quality (Ferrari-Canny epsilon, L1 grasp-wrench-space volume) of the contacts.
+
+Presets for the peers' protocols: ``dexgraspbench`` (5 cm / 15 deg, 2 s per direction),
+``dexgraspnet2`` (lift 20 cm with gravity on; pass if the object rises more than 3 cm) and
+``hard`` (the default with friction halved, a named world override).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+__all__ = ["Protocol", "PROTOCOLS", "get_protocol"]
+
+
+@dataclass(frozen=True)
+class Protocol:
+    """Thresholds and timings of a validation protocol (SI units except where named)."""
+
+    name: str
+    description: str
+    max_penetration_mm: float = 1.0
+    max_drift_mm: float = 20.0
+    max_rotation_deg: float = 15.0
+    disturb_s: float = 1.5
+    settle_s: float = 0.3
+    force_scale: float = 1.0           # disturbance = force_scale x m g
+    directions: tuple = ("+x", "-x", "+y", "-y", "+z", "-z")
+    check_contacts: bool = True
+    check_self_collision: bool = True
+    lift_m: float = 0.0                # > 0: lift test instead of disturbances
+    lift_s: float = 1.0
+    min_rise_m: float = 0.03
+    gravity: bool = False
+    world_overrides: tuple = ()        # named WorldConfig overrides (reported)
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["world_overrides"] = dict(self.world_overrides)
+        return d
+
+
+_DEFAULT = Protocol("dexgrasp", "staged rollout; fcl self-collision and <= 1 mm penetration; "
+                    "expected contacts; m g along +-x, +-y, +-z for 1.5 s each; pass within "
+                    "2 cm and 15 deg")
+PROTOCOLS = {
+    "dexgrasp": _DEFAULT,
+    "dexgraspbench": replace(_DEFAULT, name="dexgraspbench", max_drift_mm=50.0, disturb_s=2.0,
+                             max_penetration_mm=10.0, check_contacts=False,
+                             check_self_collision=False,
+                             description="DexGraspBench: m g along six directions for 2 s, "
+                                         "pass within 5 cm and 15 deg; reject > 1 cm start "
+                                         "penetration"),
+    "dexgraspnet2": replace(_DEFAULT, name="dexgraspnet2", lift_m=0.20, gravity=True,
+                            check_contacts=False, check_self_collision=False,
+                            max_penetration_mm=1e9,
+                            description="DexGraspNet 2.0: grasp, lift 20 cm with gravity; pass "
+                                        "if the object rises more than 3 cm"),
+    "hard": replace(_DEFAULT, name="hard", world_overrides=(("friction", 0.4),),
+                    description="the dexgrasp protocol with friction halved (0.8 -> 0.4)"),
+}
+
+
+def get_protocol(name: str) -> Protocol:
+    from dexgrasp.errors import InputError
+    if name not in PROTOCOLS:
+        raise InputError(f"unknown protocol '{name}'; valid: {', '.join(PROTOCOLS)}")
+    return PROTOCOLS[name]

@@ -1,0 +1,24 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #18 Extension Type: first-guess posture (kinematic contact search, not yet
+# tuned in simulation). Frames and units: grasp_library/README.md.
+feix: {id: 18, name: Extension Type, category: power, opposition: pad, virtual_fingers: "2-4", thumb: abducted}
+object: prim_plate
+hand_pose:            # the palm frame in the object frame
+  position_mm: [23, -157, -20.1]
+  rpy_deg: [-45, -90, -45]
+approach:
+  offset_mm: [0, 0, -40]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 11.7}}
+expected_contacts:
+  - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal], min: 2}
+notes: >-
+  Extension type: a flat plate held between the extended index, middle and ring pads (under)
+  and the thumb (on top, swung onto the plate by the abduction servo); little curled away.
+  Approach along the fingers (offset along -z), since a palm-normal approach would sweep the
+  plate through the thumb. Kinematic search: links within 1 mm of the object at the grasp
+  keyframe: index_distal, middle_distal, ring_distal, thumb_distal.

@@ -1,0 +1,24 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #23 Adduction Grip: first-guess posture (kinematic contact search, not yet
+# tuned in simulation). Frames and units: grasp_library/README.md.
+feix: {id: 23, name: Adduction Grip, category: intermediate, opposition: side, virtual_fingers: "2", thumb: abducted}
+object: prim_rod_pen
+hand_pose:            # the palm frame in the object frame
+  position_mm: [170, -17, 6.5]
+  rpy_deg: [0, -90, 0]
+approach:
+  offset_mm: [0, 0, -40]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 20, index_abd: 60, middle_abd: -50, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_abd: 1.2, middle_abd: -8.9}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_abd: -2.8, middle_abd: -4.9}}
+expected_contacts:
+  - {vf: 1, links: [middle_middle, middle_distal], min: 1}
+  - {vf: 2, links: [index_middle, index_distal], min: 1}
+notes: >-
+  Adduction grip: a pen held between the sides of the index and middle middle phalanges by
+  the abduction servos (index ulnar, middle radial), perpendicular to the palm; thumb not
+  involved. Approach along the fingers (offset along -z) so the pen enters the spread gap
+  from the fingertips. Kinematic search: links within 1 mm of the object at the grasp
+  keyframe: index_distal, index_middle, middle_distal, middle_middle.

@@ -1,0 +1,24 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #25 Lateral Tripod: first-guess posture (kinematic contact search, not yet
+# tuned in simulation). Frames and units: grasp_library/README.md.
+feix: {id: 25, name: Lateral Tripod, category: intermediate, opposition: side, virtual_fingers: "3", thumb: abducted}
+object: prim_rod_pen
+hand_pose:            # the palm frame in the object frame
+  position_mm: [-76.1, -88.9, -66.6]
+  rpy_deg: [-49.7, 2.2, -18.3]
+approach:
+  offset_mm: [-40, 0, 0]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 20, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -10, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_mcp: 7.3, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 10.1, middle_pip: 45.1}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 11.3, index_mcp: 14.1, index_pip: 79.8, middle_mcp: 14.1, middle_pip: 49.1}}
+expected_contacts:
+  - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
+  - {vf: 2, links: [middle_middle, middle_distal], min: 1}
+notes: >-
+  Lateral tripod: a pen pressed by the thumb pad against the middle finger (VF2), index on
+  top; ring and little curled away. First guess: the same posture as #20 (the kinematic
+  search found no collision-free variant with the pen held more laterally); to be
+  differentiated when tuned in simulation. Kinematic search: links within 1 mm of the object
+  at the grasp keyframe: index_distal, middle_distal, thumb_distal.

@@ -1,0 +1,22 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #29 Stick: first-guess posture (kinematic contact search, not yet
+# tuned in simulation). Frames and units: grasp_library/README.md.
+feix: {id: 29, name: Stick, category: intermediate, opposition: side, virtual_fingers: "2", thumb: adducted}
+object: prim_stick
+hand_pose:            # the palm frame in the object frame
+  position_mm: [-7.3, -129.5, -133.1]
+  rpy_deg: [94.2, -77.2, 179.5]
+approach:
+  offset_mm: [-40, 0, 0]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -60, index_mcp: 27.9, index_pip: 44.5, middle_abd: -30.1, middle_mcp: 110, middle_pip: 85, ring_abd: 23, ring_mcp: 110, ring_pip: 85, little_abd: 17.9, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 1.8, index_mcp: 30.4, index_pip: 48.5}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 5.8, index_mcp: 34.4, index_pip: 52.5}}
+expected_contacts:
+  - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1}
+notes: >-
+  Stick: a 12 mm stick pressed by the thumb pad against the radial side of the curled index
+  (as in the lateral pinch), the stick running across the hand. Kinematic search: links
+  within 1 mm of the object at the grasp keyframe: index_middle, thumb_distal.

@@ -1,0 +1,22 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #32 Ventral: first-guess posture (kinematic contact search, not yet
+# tuned in simulation). Frames and units: grasp_library/README.md.
+feix: {id: 32, name: Ventral, category: intermediate, opposition: side, virtual_fingers: "2", thumb: adducted}
+object: prim_stick
+hand_pose:            # the palm frame in the object frame
+  position_mm: [-7.3, -93.3, -192.6]
+  rpy_deg: [24.7, -57.8, -114.5]
+approach:
+  offset_mm: [-40, 0, 0]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -60, index_mcp: 27.9, index_pip: 44.5, middle_abd: -30.1, middle_mcp: 110, middle_pip: 85, ring_abd: 23, ring_mcp: 110, ring_pip: 85, little_abd: 17.9, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 30.5, index_pip: 48.7}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 34.5, index_pip: 52.7}}
+expected_contacts:
+  - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1}
+notes: >-
+  Ventral: a 12 mm stick pressed by the adducted thumb against the radial side of the index,
+  running along the finger; the other fingers curled away. Kinematic search: links within 1
+  mm of the object at the grasp keyframe: index_distal, thumb_distal.

@@ -1,0 +1,305 @@
+"""The grasp library: the Feix table, the 33 posture files, validation errors, the CLI."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+from dexgrasp.cli import main
+from dexgrasp.errors import InputError, UnknownNameError
+from dexgrasp.hand.names import ACTUATOR_NAMES
+from dexgrasp.library import (
+    FEIX_TABLE,
+    LibraryError,
+    feix_grasp,
+    find_posture,
+    load_library,
+    load_posture,
+)
+from dexgrasp.library.feix import CATEGORIES, OPPOSITIONS, THUMB_POSITIONS, vf_digits, vf_links
+from dexgrasp.library.jsonschema import (
+    SCHEMA_COMMENT,
+    actuator_limits_deg,
+    posture_json_schema,
+    schema_path,
+)
+from dexgrasp.library.posture import library_dir, validate_file, validate_paths
+
+LIB = library_dir()
+FILES = sorted(LIB.glob("*.yaml"))
+BASE = LIB / "01_large_diameter.yaml"
+
+
+# ---- the taxonomy table ------------------------------------------------------------------------
+def test_table_has_33_unique_types_with_valid_attributes():
+    assert [g.id for g in FEIX_TABLE] == list(range(1, 34))
+    assert len({g.name for g in FEIX_TABLE}) == len({g.slug for g in FEIX_TABLE}) == 33
+    for g in FEIX_TABLE:
+        assert g.category in CATEGORIES and g.opposition in OPPOSITIONS
+        assert g.thumb in THUMB_POSITIONS
+        assert vf_digits(g.virtual_fingers) <= set("12345")
+        assert g.vf1 == ("palm" if g.opposition == "palm" else ("3" if g.id == 23 else "1"))
+        assert vf_links(g, 2), g.name
+    assert [g.id for g in FEIX_TABLE if g.vf3] == [4, 5, 17]
+
+
+def test_table_matches_the_object_catalog_names():
+    from dexgrasp.objects.catalog import FEIX_GRASPS
+    assert {g.id: g.slug for g in FEIX_TABLE} == FEIX_GRASPS
+
+
+def test_feix_grasp_lookup():
+    g = feix_grasp(26)
+    assert g is feix_grasp("26") is feix_grasp("Sphere 4 Finger") is feix_grasp("sphere_4_finger")
+    assert g is feix_grasp("26_sphere_4_finger")
+    assert g.file_stem == "26_sphere_4_finger"
+    with pytest.raises(UnknownNameError):
+        feix_grasp("Power Grip")
+
+
+# ---- the library files -------------------------------------------------------------------------
+def test_library_has_one_file_per_type_with_the_schema_comment():
+    assert [p.stem for p in FILES] == [g.file_stem for g in FEIX_TABLE]
+    for p in FILES:
+        assert p.read_text().splitlines()[0] == SCHEMA_COMMENT, p.name
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.stem for p in FILES])
+def test_every_file_validates(path):
+    assert validate_file(path) == []
+
+
+def test_library_loads_in_si_units():
+    lim = actuator_limits_deg()
+    lo, hi = (np.radians([lim[n][i] for n in ACTUATOR_NAMES]) for i in (0, 1))
+    postures = load_library()
+    assert [p.feix.id for p in postures] == list(range(1, 34))
+    for p in postures:
+        T = p.hand_pose_T_object_palm
+        assert T.shape == (4, 4) and np.allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3))
+        assert np.all(np.abs(T[:3, 3]) < 0.5)           # metres, not millimetres
+        assert p.stages[:3] == ("pregrasp", "grasp", "squeeze")
+        assert np.all(np.diff(p.times_s) > 0) and p.times_s[0] > 0
+        A = p.actuators
+        assert A.shape == (len(p.keyframes), 16)
+        assert np.all(A >= lo - 1e-9) and np.all(A <= hi + 1e-9)
+        assert np.allclose(p.pregrasp_T_object_palm[:3, :3], T[:3, :3])
+        assert np.isclose(np.linalg.norm(p.pregrasp_T_object_palm[:3, 3] - T[:3, 3]),
+                          np.linalg.norm(p.approach_offset))
+        assert any(c.vf == 2 for c in p.expected_contacts)
+        assert (p.path.parents[2] / "objects" / p.object).is_dir()
+
+
+def test_find_posture_and_unnamed_actuators_keep_their_value():
+    p = find_posture("Large Diameter")
+    assert p is not None and p.feix.id == 1 and find_posture(1).path == p.path
+    i = ACTUATOR_NAMES.index("thumb_abd")
+    # thumb_abd is set in the pregrasp keyframe only: later keyframes keep it
+    assert len({float(k.actuators[i]) for k in p.keyframes}) == 1
+    assert p.keyframes[0].actuators[i] != 0
+
+
+def test_committed_schema_is_not_stale():
+    assert json.loads(schema_path().read_text()) == posture_json_schema(), \
+        "run: dexgrasp library schema -o grasp_library/schema/posture.schema.json"
+
+
+def test_schema_describes_actuator_ranges_and_stages():
+    s = posture_json_schema()
+    assert s["$schema"].endswith("2020-12/schema") and s["additionalProperties"] is False
+    kf = s["properties"]["keyframes"]["items"]["properties"]
+    assert kf["stage"]["enum"] == ["pregrasp", "grasp", "squeeze", "lift", "release"]
+    act = kf["actuators_deg"]
+    assert act["additionalProperties"] is False and list(act["properties"]) == list(ACTUATOR_NAMES)
+    assert act["properties"]["thumb_abd"]["minimum"] == -60
+    assert act["properties"]["index_pip"]["maximum"] == pytest.approx(89.02)
+
+
+# ---- negative controls ---------------------------------------------------------------------------
+def _copy(tmp_path, edit, name=None):
+    """A copy of 01_large_diameter.yaml (same file name unless ``name``) with ``edit`` applied
+    to its text; returns the path and the text's lines."""
+    text = edit(BASE.read_text())
+    path = tmp_path / (name or BASE.name)
+    path.write_text(text)
+    return path, text.splitlines()
+
+
+def _line(lines, pattern):
+    return next(i + 1 for i, s in enumerate(lines) if re.search(pattern, s))
+
+
+def _one(path):
+    errors = validate_file(path)
+    assert len(errors) == 1, [str(e) for e in errors]
+    assert errors[0].file == str(path)
+    return errors[0]
+
+
+def test_unknown_keys_at_any_level(tmp_path):
+    path, lines = _copy(tmp_path, lambda t: t.replace("approach:\n", "approach:\n  speed_mm_s: 3\n")
+                        + "colour: red\n")
+    errors = validate_file(path)
+    assert [(e.field, e.line) for e in errors] == [
+        ("approach.speed_mm_s", _line(lines, "speed_mm_s")), ("colour", _line(lines, "^colour"))]
+    assert all("unknown field" in e.message for e in errors)
+
+
+def test_unknown_actuator(tmp_path):
+    path, lines = _copy(tmp_path, lambda t: t.replace("stage: grasp, duration_s: 1.0, "
+                                                      "actuators_deg: {", "stage: grasp, duration_s"
+                                                      ": 1.0, actuators_deg: {index_mpc: 10, "))
+    e = _one(path)
+    assert e.field == "keyframes[1].actuators_deg.index_mpc"
+    assert e.line == _line(lines, "index_mpc") and "unknown actuator 'index_mpc'" in e.message
+    assert "index_mcp" in e.message
+
+
+def test_out_of_range_value_names_the_range(tmp_path):
+    path, lines = _copy(tmp_path, lambda t: re.sub(r"thumb_abd: [-\d.]+", "thumb_abd: 75", t,
+                                                   count=1))
+    e = _one(path)
+    assert e.field == "keyframes[0].actuators_deg.thumb_abd"
+    assert e.line == _line(lines, "thumb_abd: 75")
+    assert "75 deg is outside the valid range [-60, 60] deg" in e.message
+
+
+def test_stage_order_and_zero_duration(tmp_path):
+    def edit(t):
+        t = t.replace("stage: grasp, duration_s: 1.0", "stage: TMP, duration_s: 0")
+        t = t.replace("stage: squeeze,", "stage: grasp,")
+        return t.replace("stage: TMP,", "stage: squeeze,")
+    path, lines = _copy(tmp_path, edit)
+    errors = validate_file(path)
+    got = {(e.field, e.line) for e in errors}
+    assert got == {("keyframes[1].duration_s", _line(lines, "stage: squeeze")),
+                   ("keyframes[2].stage", _line(lines, "stage: grasp"))}
+    msgs = " | ".join(e.message for e in errors)
+    assert "must be > 0" in msgs and "stage 'grasp' after 'squeeze'" in msgs
+
+
+def test_feix_name_must_match_the_file_name_and_table(tmp_path):
+    path, lines = _copy(tmp_path, lambda t: t.replace("name: Large Diameter",
+                                                      "name: Small Diameter"))
+    e = _one(path)
+    assert (e.field, e.line) == ("feix.name", _line(lines, "^feix:"))
+    assert "'Large Diameter'" in e.message
+    path = tmp_path / "02_small_diameter.yaml"
+    shutil.copy(BASE, path)
+    fields = [e.field for e in validate_file(path)]
+    assert fields == ["feix.id", "feix.name"] or fields == ["feix.id"]
+
+
+def test_taxonomy_attributes_must_equal_the_table(tmp_path):
+    path, _ = _copy(tmp_path, lambda t: t.replace("thumb: abducted", "thumb: adducted"))
+    e = _one(path)
+    assert e.field == "feix.thumb" and "'abducted'" in e.message
+
+
+def test_unknown_object(tmp_path):
+    path, lines = _copy(tmp_path, lambda t: t.replace("object: prim_cylinder_large",
+                                                      "object: prim_cylinder_larg"))
+    e = _one(path)
+    assert (e.field, e.line) == ("object", _line(lines, "^object:"))
+    assert "unknown object 'prim_cylinder_larg'" in e.message and "prim_cylinder_large" in \
+        e.message
+
+
+def test_unknown_link_and_min_above_links(tmp_path):
+    def edit(t):
+        t = t.replace("{vf: 1, links: [palm,", "{vf: 1, links: [palm_pad,", 1)
+        return re.sub(r"(\{vf: 2, links: \[[^\]]*\], min: )\d+", r"\g<1>99", t)
+    path, lines = _copy(tmp_path, edit)
+    errors = validate_file(path)
+    assert [(e.field, e.line) for e in errors] == [
+        ("expected_contacts[0].links[0]", _line(lines, "palm_pad")),
+        ("expected_contacts[1].min", _line(lines, "min: 99"))]
+    assert "unknown link 'palm_pad'" in errors[0].message
+    assert "exceeds the number of links" in errors[1].message
+
+
+def test_link_outside_its_virtual_finger(tmp_path):
+    path, _ = _copy(tmp_path, lambda t: t.replace("{vf: 1, links: [palm,",
+                                                  "{vf: 1, links: [palm, index_distal,", 1))
+    e = _one(path)
+    assert e.field == "expected_contacts[0].links[1]" and "not part of VF1" in e.message
+
+
+def test_all_errors_of_a_file_are_reported_together(tmp_path):
+    def edit(t):
+        t = t.replace("object: prim_cylinder_large", "object: no_such_object")
+        t = re.sub(r"thumb_abd: [-\d.]+", "thumb_abd: -61", t, count=1)
+        return t.replace("duration_s: 0.5\n", "duration_s: 0.5\n  colour: red\n", 1)
+    path, lines = _copy(tmp_path, edit)
+    errors = validate_file(path)
+    assert [e.field for e in errors] == ["object", "approach.colour",
+                                         "keyframes[0].actuators_deg.thumb_abd"]
+    assert [e.line for e in errors] == sorted(e.line for e in errors)
+    with pytest.raises(LibraryError) as info:
+        load_posture(path)
+    assert isinstance(info.value, InputError) and len(info.value.errors) == 3
+    assert str(info.value).splitlines()[0].startswith(f"{path}:{_line(lines, '^object:')}: "
+                                                      f"object: ")
+
+
+def test_wrong_types_and_yaml_syntax(tmp_path):
+    path, _ = _copy(tmp_path, lambda t: re.sub(r"position_mm: \[[^\]]*\]",
+                                               "position_mm: [1, two]", t))
+    fields = {e.field for e in validate_file(path)}
+    assert fields == {"hand_pose.position_mm", "hand_pose.position_mm[1]"}
+    path, _ = _copy(tmp_path, lambda t: t + "notes2: [unclosed\n")
+    errors = validate_file(path)
+    assert len(errors) == 1 and "YAML syntax error" in errors[0].message and errors[0].line
+
+
+# ---- the CLI ---------------------------------------------------------------------------------
+def test_cli_validate_exit_codes(tmp_path, capsys):
+    assert main(["library", "validate"]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == "33 files, 0 errors"
+    bad, lines = _copy(tmp_path, lambda t: t.replace("object: prim_cylinder_large",
+                                                     "object: nope") + "colour: red\n")
+    assert main(["library", "validate", str(bad), str(BASE)]) == 2
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith(f"{bad}:{_line(lines, '^object:')}: object: unknown object")
+    assert out[1].startswith(f"{bad}:{_line(lines, '^colour')}: colour: unknown field")
+    assert out[-1] == "2 files, 2 errors"
+    assert main(["library", "validate", str(tmp_path / "missing.yaml")]) == 2
+    assert validate_paths([tmp_path / "missing.yaml"])[0].message == "no such file or directory"
+
+
+def test_cli_list_and_show_json(capsys):
+    assert main(["library", "list", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert len(rows) == 33 and rows[0]["name"] == "Large Diameter"
+    assert set(rows[0]) == {"id", "name", "category", "opposition", "thumb", "object", "file"}
+    assert rows[19]["file"] == "grasp_library/feix/20_writing_tripod.yaml"
+    assert main(["library", "show", "tripod", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["feix"]["id"] == 14 and d["object"]
+    assert np.array(d["hand_pose_T_object_palm"]).shape == (4, 4)
+    assert [k["stage"] for k in d["keyframes"]][:3] == ["pregrasp", "grasp", "squeeze"]
+    assert len(d["keyframes"][0]["actuators_rad"]) == 16
+    assert set(d["keyframes"][0]["actuators_deg"]) == set(ACTUATOR_NAMES)
+    assert {"vf", "links", "min"} == set(d["expected_contacts"][0])
+    assert main(["library", "show", "14"]) == 0
+    assert "#14 Tripod" in capsys.readouterr().out
+    assert main(["library", "list"]) == 0
+    assert len(capsys.readouterr().out.splitlines()) == 34
+
+
+def test_cli_show_unknown_grasp_exits_2(capsys):
+    assert main(["library", "show", "Power Grip"]) == 2
+    assert "unknown Feix grasp 'Power Grip'" in capsys.readouterr().err
+
+
+def test_cli_schema_writes_the_schema(tmp_path, capsys):
+    out = tmp_path / "s.json"
+    assert main(["library", "schema", "-o", str(out)]) == 0
+    assert capsys.readouterr().out.strip() == str(out)
+    assert json.loads(out.read_text()) == posture_json_schema()
+    assert main(["library", "schema"]) == 0
+    assert json.loads(capsys.readouterr().out)["title"] == "dexgrasp grasp-library posture"
