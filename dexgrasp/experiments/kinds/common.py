@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["kinematics_from_config", "world_from_config", "rollout_from_config",
-           "moving_average", "save_series", "load_series", "palm_down_pose"]
+           "moving_average", "save_series", "load_series", "palm_down_pose", "pyplot",
+           "save_figure"]
 
 
 @lru_cache(maxsize=8)
@@ -70,3 +71,20 @@ def palm_down_pose(height_m: float) -> np.ndarray:
 def load_series(run_dir: Path, record: dict, index: int = 0):
     """The ``index``-th stored artifact of a trial record, loaded (npz)."""
     return np.load(Path(run_dir) / record["artifacts"][index])
+
+
+def pyplot():
+    """``matplotlib.pyplot`` on the Agg backend (plots need no display)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def save_figure(fig, path, dpi: int = 110) -> Path:
+    """Lay out, save (PNG) and close ``fig``; returns ``path``."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return Path(path)

@@ -18,7 +18,9 @@ import pybullet as p
 from dexgrasp.experiments.kinds.common import (
     load_series,
     moving_average,
+    pyplot,
     rollout_from_config,
+    save_figure,
     save_series,
 )
 from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
@@ -114,9 +116,7 @@ def summarize(config, records):
 
 
 def plots(config, records, run_dir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     out = []
     for rec in records:
         if rec.get("status") != "ok" or not rec.get("artifacts"):
@@ -131,10 +131,8 @@ def plots(config, records, run_dir):
         ax.set(xlabel="time [s]", ylabel="fingertip force [N]",
                title=f"Fingertip force, {rec['trial_id']} (cf. paper Fig. 6b)")
         ax.legend(loc="upper right")
-        fig.tight_layout()
         path = run_dir / f"force_{rec['trial_id']}.png"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        save_figure(fig, path)
         out.append(("Fingertip force against time", path))
     return out
 

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from dexgrasp.experiments.kinds.common import pyplot, save_figure
 from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
 
 PARAMS = {
@@ -84,10 +85,8 @@ def summarize(config, records):
 
 
 def plots(config, records, run_dir):
-    import matplotlib
-    matplotlib.use("Agg")
+    plt = pyplot()
     import matplotlib.image as mpimg
-    import matplotlib.pyplot as plt
     recs = sorted(records, key=lambda r: (r.get("metrics", {}).get("feix_id") or 999,
                                           r["trial_id"]))
     if not recs:
@@ -117,10 +116,8 @@ def plots(config, records, run_dir):
         ax.axis("off")
     fig.suptitle(f"{config.get('name', '')}: blue power, green intermediate, orange precision "
                  f"(cf. paper Fig. 7a)", fontsize=9)
-    fig.tight_layout()
     path = Path(run_dir) / "grasp_grid.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
     return [("Grasps by Feix number", path)]
 
 

@@ -16,7 +16,13 @@ from __future__ import annotations
 import numpy as np
 import pybullet as p
 
-from dexgrasp.experiments.kinds.common import load_series, rollout_from_config, save_series
+from dexgrasp.experiments.kinds.common import (
+    load_series,
+    pyplot,
+    rollout_from_config,
+    save_figure,
+    save_series,
+)
 from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
 
 PARAMS = {
@@ -115,9 +121,7 @@ def summarize(config, records):
 
 
 def plots(config, records, run_dir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for rec in records:
         if rec.get("status") != "ok":
@@ -133,10 +137,8 @@ def plots(config, records, run_dir):
     ax.set(xlabel="pull on the middle phalanx [N]", ylabel="largest joint motion [deg]",
            title="Finger passive load (cf. paper Fig. 6c)", ylim=(0, 20))
     ax.legend(fontsize=7)
-    fig.tight_layout()
     path = run_dir / "passive_load.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
     return [("Joint motion against pull", path)]
 
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 import pybullet as p
 
-from dexgrasp.experiments.kinds.common import rollout_from_config
+from dexgrasp.experiments.kinds.common import pyplot, rollout_from_config, save_figure
 from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
 from dexgrasp.hand.names import LONG_FINGERS
 
@@ -153,9 +153,7 @@ def summarize(config, records):
 
 
 def plots(config, records, run_dir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     rows = sorted((r["metrics"] for r in records if r.get("metrics", {}).get("mass_kg")),
                   key=lambda m: m["mass_kg"])
     if not rows:
@@ -171,10 +169,8 @@ def plots(config, records, run_dir):
     for a in ax:
         a.axvline(config["params"]["paper_kg"], color="r", ls="--", lw=0.8)
     fig.suptitle("Hand payload, motors off (cf. paper Fig. 6d)")
-    fig.tight_layout()
     path = run_dir / "payload.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
     return [("Opening and slip against mass", path)]
 
 

@@ -12,7 +12,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from dexgrasp.experiments.kinds.common import load_series, rollout_from_config, save_series
+from dexgrasp.experiments.kinds.common import (
+    load_series,
+    pyplot,
+    rollout_from_config,
+    save_figure,
+    save_series,
+)
 from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
 from dexgrasp.hand.names import ACTUATOR_NAMES
 
@@ -95,9 +101,7 @@ def summarize(config, records):
 
 
 def plots(config, records, run_dir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     ok = [r for r in records if r.get("status") == "ok"]
     if not ok:
         return []
@@ -117,10 +121,8 @@ def plots(config, records, run_dir):
         ax.axis("off")
     fig.supxlabel("time after the step [s]")
     fig.supylabel("actuator angle [deg]")
-    fig.tight_layout()
     path = run_dir / "step_response.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, path, dpi=100)
     return [("Step responses (dashed: target)", path)]
 
 
