@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out/demo
 WORKERS ?= 2
 
-.PHONY: demo test test-all bench lint clean setup
+.PHONY: demo daily test test-all bench lint clean setup
 
 setup: $(STAMP)
 
@@ -25,13 +25,20 @@ demo: $(STAMP)
 	$(DEX) hand workspace --samples 20000 --seed 0 -o $(OUT)/workspace > $(OUT)/workspace.txt
 	$(DEX) hand render --view iso -o $(OUT)/open_hand.png
 	$(DEX) hand export --format urdf -o $(OUT)/urdf
-	@for e in fingertip_force finger_passive_load hand_payload; do \
+	@for e in feix_taxonomy fingertip_force finger_passive_load hand_payload; do \
 	  rm -rf $(OUT)/runs/$$e; \
 	  $(DEX) run experiment experiments/$$e.yaml --out $(OUT)/runs/$$e --workers $(WORKERS) \
 	    || exit $$?; \
 	done
 	@echo "demo outputs written to $(OUT)/: hand figures (*.txt, *.png, workspace/, urdf/)"
 	@echo "experiment reports: $(OUT)/runs/*/report.html (and report.md)"
+	@echo "the 33 Feix grasps (paper Fig. 7a): $(OUT)/runs/feix_taxonomy/report.html"
+	@echo "more: make daily (the everyday objects, ~30 min), make bench (speed figures)"
+
+daily: $(STAMP)
+	rm -rf $(OUT)/runs/daily_objects
+	$(DEX) run experiment experiments/daily_objects.yaml --out $(OUT)/runs/daily_objects \
+	  --workers $(WORKERS)
 
 test: $(STAMP)
 	$(PY) -m pytest -n $(WORKERS) -q

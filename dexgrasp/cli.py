@@ -250,6 +250,7 @@ cli.add_command(run_group)
 cli.add_command(report_cmd)
 cli.add_command(__import__("dexgrasp.cli_library").cli_library.library_group)
 __import__("dexgrasp.cli_grasp")  # adds `library check` to the library group
+cli.add_command(__import__("dexgrasp.cli_plan").cli_plan.plan_group)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -24,8 +24,12 @@ __all__ = ["library_check"]
               help="Validation protocol (see grasp_library/README.md).")
 @click.option("--render", type=click.Path(file_okay=False), default=None,
               help="Also save a picture of each grasped state into this folder.")
+@click.option("--motors", default="on", show_default=True,
+              type=click.Choice(["on", "off", "off-after-grasp"]),
+              help="Motor supply (a negative control): on; off from the start; off from the "
+                   "object's release.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def library_check(files, protocol, render, as_json):
+def library_check(files, protocol, render, motors, as_json):
     """Validate POSTURE_FILE... in simulation (collision check, contacts, disturbances)."""
     from pathlib import Path
 
@@ -34,7 +38,7 @@ def library_check(files, protocol, render, as_json):
     postures = [load_posture(f) for f in files]  # every file valid before any rollout
     out, failed = [], 0
     for f, post in zip(files, postures, strict=True):
-        res, r = check_posture(post, protocol, keep_open=True)
+        res, r = check_posture(post, protocol, keep_open=True, motors=motors)
         try:
             if render:
                 from dexgrasp.sim.camera import save_png, snapshot

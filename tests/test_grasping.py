@@ -6,17 +6,46 @@ import dataclasses
 
 import numpy as np
 import pytest
+import yaml
 
-from dexgrasp.grasping.check import check_posture
+from dexgrasp.grasping.check import MOTOR_MODES, check_posture
 from dexgrasp.grasping.protocol import PROTOCOLS, get_protocol
+from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import library_dir, load_posture
 
 BASE = library_dir() / "01_large_diameter.yaml"
+PINCH = library_dir() / "09_palmar_pinch.yaml"  # VF1 thumb_distal, VF2 index_distal; passes
 
 
 @pytest.fixture(scope="module")
 def base():
     return load_posture(BASE)
+
+
+@pytest.fixture(scope="module")
+def pinch():
+    return load_posture(PINCH)
+
+
+@pytest.fixture(scope="module")
+def pinch_result(pinch):
+    """The positive control: the unmodified palmar pinch through the default protocol."""
+    return check_posture(pinch, "dexgrasp")
+
+
+def _middle_does_the_index_work(src, folder):
+    """Copy posture file ``src`` into ``folder``: the middle finger gets the index's targets in
+    every keyframe, the index stays open (0), ``expected_contacts`` unchanged."""
+    data = yaml.safe_load(src.read_text())
+    for kf in data["keyframes"]:
+        acts = kf["actuators_deg"]
+        new = {k: v for k, v in acts.items() if not k.startswith(("index_", "middle_"))}
+        new.update({"middle_" + k.removeprefix("index_"): v for k, v in acts.items()
+                    if k.startswith("index_")})
+        kf["actuators_deg"] = new
+    out = folder / src.name  # same file name: it must agree with the feix block
+    out.write_text(yaml.safe_dump(data, sort_keys=False))
+    return out
 
 
 def test_an_open_hand_fails_the_grasp_check(base):
@@ -48,3 +77,71 @@ def test_protocol_presets_are_named_and_differ_from_the_default():
     from dexgrasp.errors import InputError
     with pytest.raises(InputError, match="unknown protocol"):
         get_protocol("nope")
+
+
+def test_the_palmar_pinch_passes_as_the_positive_control(pinch_result):
+    assert pinch_result.passed, pinch_result.reasons
+    assert pinch_result.motors == "on"
+    assert pinch_result.contact_links.get("index_distal", 0.0) > 0.0
+
+
+def test_contacts_on_the_wrong_virtual_finger_fail_naming_it(pinch, pinch_result, tmp_path):
+    """The palmar pinch with the middle finger doing the index's job (the index stays open,
+    expected contacts still thumb_distal + index_distal) must fail naming VF2, while the
+    unmodified file passes. The middle finger, beside the index, does not reach the coin, so the
+    grasp is lost too (VF1, disturbances): VF2 is not the only reason. (A literal swap of the
+    index_* and middle_* targets curls the index, like the original middle, into the coin and
+    the rollout ends on "joint index_pip far past its limit", which names no virtual finger.)"""
+    wrong = load_posture(_middle_does_the_index_work(PINCH, tmp_path))
+    assert wrong.keyframes[-1].actuators[ACTUATOR_NAMES.index("index_pip")] == 0.0
+    assert np.allclose(wrong.keyframes[-1].actuators[ACTUATOR_NAMES.index("middle_pip")],
+                       pinch.keyframes[-1].actuators[ACTUATOR_NAMES.index("index_pip")])
+    assert wrong.expected_contacts == pinch.expected_contacts
+    res = check_posture(wrong, "dexgrasp")
+    assert pinch_result.passed, pinch_result.reasons        # the check discriminates
+    assert not res.passed
+    assert any(r.startswith("VF2:") and "index_distal" in r for r in res.reasons), res.reasons
+
+
+def test_unknown_motor_mode_is_an_input_error(pinch):
+    from dexgrasp.errors import InputError
+    with pytest.raises(InputError, match="unknown motors mode"):
+        check_posture(pinch, "dexgrasp", motors="sleepy")
+    assert MOTOR_MODES == ("on", "off", "off-after-grasp")
+
+
+def test_motors_off_from_the_start_fail_the_grasp_check(pinch):
+    """Required negative control: unpowered from t = 0 (H-bridges at 0 V, servos unpowered)
+    the fingers stay at the pregrasp pose, nothing touches the coin and it is lost."""
+    res = check_posture(pinch, "dexgrasp", motors="off")
+    assert not res.passed and res.reasons
+    assert res.motors == "off"
+    assert res.max_current_a == 0.0
+    assert any(r.startswith("VF2:") for r in res.reasons), res.reasons
+
+
+def test_motors_off_after_the_grasp_lose_the_contacts(pinch_result, pinch):
+    """What the physics gives when the supply is cut the instant the coin is released: the
+    worm channels (PIP, thumb) self-lock and the joints do not move, but the model holds a
+    *position* (rigid links, no compliance to store the squeeze), so the grip force is gone
+    once the contacts' penetration is resolved: after the 0.3 s settle no expected link
+    touches the coin and the m g disturbances carry it off. The powered grasp passes.
+
+    Under ``dexgraspnet2`` (gravity, 20 cm lift) the unpowered hand lifts the 5.7 g coin too
+    (0.05 N left on index_proximal and thumb_distal, the coin resting on the locked fingers):
+    a lift does not tell a powered from an unpowered grasp of a light object, which is why the
+    default protocol pushes with m g in six directions instead."""
+    res = check_posture(pinch, "dexgrasp", motors="off-after-grasp")
+    assert pinch_result.passed, pinch_result.reasons
+    assert not res.passed
+    assert res.max_current_a == 0.0  # measured during the (unpowered) settle
+    assert any(r.startswith("VF") for r in res.reasons), res.reasons
+    assert any(r.startswith("disturbance") for r in res.reasons), res.reasons
+
+
+def test_lift_protocol_lifts_from_the_grasp_pose(pinch):
+    """``dexgraspnet2``: the wrist ramps up 20 cm from where the palm is (a regression: the
+    ramp once started from the approach pose, so every lift failed)."""
+    res = check_posture(pinch, "dexgraspnet2")
+    assert res.lift_rise_mm is not None and res.lift_rise_mm > 30.0, res.reasons
+    assert res.passed, res.reasons

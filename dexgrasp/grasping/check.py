@@ -6,6 +6,14 @@ returns a :class:`PostureResult` with ``passed``, every failure ``reason``, drif
 penetration, contacts and grasp quality. Frames: world z up; the object frame is its URDF's
 (bounding-box centre, see objects/README.md); drift and rotation are measured in the palm
 frame, so a grasp that holds while the arm sags still passes.
+
+``motors`` (a negative control, default ``"on"``) cuts the hand's motor supply: ``"off"`` for
+the whole rollout, ``"off-after-grasp"`` from the moment the object is released. Unpowered, the
+H-bridges output 0 V and the servos get no power (:meth:`MotorLayer.set_powered
+<dexgrasp.actuation.motor_layer.MotorLayer.set_powered>`), so the hand holds only by what its
+drivetrain model resists: the self-locking worms (PIP, thumb CMC/MCP/IP) up to their tooth
+strength, the spur-geared MCPs their gearbox friction, the abduction servos a fraction of their
+stall torque.
 """
 
 from __future__ import annotations
@@ -18,10 +26,12 @@ import pybullet as p
 
 from dexgrasp.grasping.protocol import Protocol, get_protocol
 
-__all__ = ["PostureResult", "check_posture", "OBJECT_HEIGHT_M"]
+__all__ = ["PostureResult", "check_posture", "OBJECT_HEIGHT_M", "MOTOR_MODES"]
 
 OBJECT_HEIGHT_M = 0.5   # the object's origin in the world [m] (free space, no table)
 CONTACT_FORCE_N = 1e-3  # a link "touches" when its summed normal force exceeds this [N]
+#: ``check_posture(motors=...)``: motor supply on throughout; off throughout; off from release
+MOTOR_MODES = ("on", "off", "off-after-grasp")
 
 
 @dataclass
@@ -44,6 +54,9 @@ class PostureResult:
     per_direction: dict = field(default_factory=dict)
     max_current_a: float | None = None
     lift_rise_mm: float | None = None
+    motors: str = "on"               # the motor-supply mode of the rollout (MOTOR_MODES)
+    squeeze_contact_links: dict[str, float] = field(default_factory=dict)  # [N], object fixed
+    hand_self_contact_n: float | None = None  # PyBullet hand-hand normal force at squeeze [N]
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -71,6 +84,13 @@ def _contacts(r, body):
         pts.append(c[6])                    # on the object
         nrm.append(-np.asarray(c[7]))       # contactNormalOnB points B -> A; into the object
     return links, np.array(pts).reshape(-1, 3), np.array(nrm).reshape(-1, 3)
+
+
+def _self_contact_n(r) -> float:
+    """Summed normal force [N] of PyBullet contacts between the hand's own links."""
+    hid = r.hand.body_id
+    return float(sum(c[9] for c in p.getContactPoints(bodyA=hid, bodyB=hid,
+                                                        physicsClientId=r.cid)))
 
 
 _HC: dict[int, tuple] = {}
@@ -112,22 +132,43 @@ def _penetration_mm(r, obj_name, body) -> tuple[float, list]:
 
 
 def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
-                  world_config=None, keep_open: bool = False):
+                  world_config=None, keep_open: bool = False, motors: str = "on"):
     """Validate ``posture`` (a :class:`dexgrasp.library.posture.Posture`). Never raises on a
     physics failure: the result says why it failed. With ``keep_open`` the rollout is returned
-    too (for rendering) and the caller closes it."""
+    too (for rendering) and the caller closes it.
+
+    ``motors`` switches the hand's motor supply (all 16 channels; the virtual arm is not a
+    motor of the hand), a negative control of the validator:
+
+    ``"on"`` (default)
+        powered throughout, as the protocol describes.
+    ``"off"``
+        unpowered from the start: the hand is placed at the first keyframe's pose and the
+        palm approaches, but the fingers never close.
+    ``"off-after-grasp"``
+        powered through the staged keyframes while the object is held fixed; the supply is
+        cut at the end of the last keyframe, the instant the object is released, so settling,
+        the contact check and the disturbances (or the lift) run unpowered.
+
+    Unpowered channels have zero duty (the H-bridges output 0 V) and each holds by its
+    drivetrain alone (see the module docstring). ``result.motors`` records the mode.
+    """
     from dexgrasp.kinematics import HandKinematics
     from dexgrasp.objects.catalog import load_catalog, object_urdf
     from dexgrasp.sim.rollout import Keyframe, Rollout
     from dexgrasp.sim.world import WorldConfig
 
     proto = get_protocol(protocol) if isinstance(protocol, str) else protocol
+    if motors not in MOTOR_MODES:
+        from dexgrasp.errors import InputError
+        raise InputError(f"unknown motors mode '{motors}'; valid: {', '.join(MOTOR_MODES)}")
+    grasp_power, hold_power = motors != "off", motors == "on"
     kin = kin or HandKinematics.default()
     cfg = (world_config or WorldConfig()).with_overrides(dict(proto.world_overrides))
     spec = load_catalog()[posture.object]
     feix = getattr(posture, "feix", None)
     res = PostureResult(str(getattr(posture, "path", "")), getattr(feix, "id", None),
-                        posture.object, proto.name)
+                        posture.object, proto.name, motors=motors)
     T_w_obj = np.eye(4)
     T_w_obj[2, 3] = OBJECT_HEIGHT_M
     T_w_palm = T_w_obj @ posture.hand_pose_T_object_palm
@@ -150,14 +191,25 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             wrist = T_w_palm if i == 0 else None
             move = min(posture.approach_duration_s, k.duration_s) if i == 0 else k.duration_s
             frames.append(Keyframe(k.actuators, k.duration_s, move_s=move, wrist=wrist,
-                                   label=k.stage))
-        tr = r.run(frames)
+                                   powered=grasp_power, label=k.stage))
+        cut = len(frames)
+        if proto.release == "squeeze":
+            cut = next((i for i, k in enumerate(kf) if k.stage == "squeeze"), cut)
+        tr = r.run(frames[:cut])
+        if tr.status == "ok" and cut < len(frames):
+            p.removeConstraint(fix, physicsClientId=r.cid)
+            fix = None
+            tr = r.run(frames[cut:])
         if tr.status != "ok":
             res.reasons.append(f"rollout: {tr.reason}")
             return (res, r) if keep_open else res
-        p.removeConstraint(fix, physicsClientId=r.cid)
+        links, _, _ = _contacts(r, body)   # end of the squeeze: what it presses on
+        res.squeeze_contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
+        res.hand_self_contact_n = round(_self_contact_n(r), 4)
+        if fix is not None:
+            p.removeConstraint(fix, physicsClientId=r.cid)
         squeeze = kf[-1].actuators
-        tr = r.run([Keyframe(squeeze, proto.settle_s, label="settle")])
+        tr = r.run([Keyframe(squeeze, proto.settle_s, powered=hold_power, label="settle")])
         if tr.status != "ok":
             res.reasons.append(f"settle: {tr.reason}")
             return (res, r) if keep_open else res
@@ -173,15 +225,17 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             res.reasons.append("self-collision: " + ", ".join(f"{a}-{b}" for a, b, _ in
                                                                res.self_collisions))
         if proto.check_contacts:
+            touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
             for vf in posture.expected_contacts:
-                touching = [ln for ln in vf.links if links.get(ln, 0.0) > CONTACT_FORCE_N]
-                if len(touching) < vf.min:
-                    res.reasons.append(f"VF{vf.vf}: {len(touching)} of {list(vf.links)} touch "
-                                       f"the object, need {vf.min}")
-        if proto.lift_m > 0:
-            _lift(r, body, squeeze, proto, res)
+                why = vf.unmet(touching) if hasattr(vf, "unmet") else None
+                if why:
+                    res.reasons.append(why)
+        if proto.fail_fast and res.reasons:
+            pass  # screening (dexgrasp plan): the grasp already failed; skip the disturbances
+        elif proto.lift_m > 0:
+            _lift(r, body, squeeze, proto, res, powered=hold_power)
         else:
-            _disturb(r, body, squeeze, proto, res, spec.mass_kg)
+            _disturb(r, body, squeeze, proto, res, spec.mass_kg, powered=hold_power)
         res.passed = not res.reasons
         return (res, r) if keep_open else res
     finally:
@@ -207,7 +261,7 @@ def _object_com(r, body) -> np.ndarray:
     return np.asarray(pos, dtype=float)
 
 
-def _disturb(r, body, squeeze, proto, res, mass_kg) -> None:
+def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True) -> None:
     from dexgrasp.sim.rollout import Keyframe
     base = r.save()
     T0 = _object_in_palm(r, body)
@@ -224,7 +278,8 @@ def _disturb(r, body, squeeze, proto, res, mass_kg) -> None:
             p.applyExternalForce(body, -1, vec.tolist(), pos, p.WORLD_FRAME,
                                  physicsClientId=rr.cid)
         r.step_hooks = [push]
-        tr = r.run([Keyframe(squeeze, proto.disturb_s, label=f"disturb{d}")])
+        tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered,
+                             label=f"disturb{d}")])
         r.step_hooks = []
         T1 = _object_in_palm(r, body)
         drift = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3)
@@ -236,16 +291,19 @@ def _disturb(r, body, squeeze, proto, res, mass_kg) -> None:
         if not ok:
             why = tr.reason if tr.status != "ok" else f"drift {drift:.1f} mm, rot {rot:.1f} deg"
             res.reasons.append(f"disturbance {d}: {why}")
+            if proto.fail_fast:
+                break
     res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
 
 
-def _lift(r, body, squeeze, proto, res) -> None:
+def _lift(r, body, squeeze, proto, res, powered=True) -> None:
     from dexgrasp.sim.rollout import Keyframe
     z0 = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)[0][2]
     T = r.link_poses()["palm"].copy()
     T[2, 3] += proto.lift_m
-    tr = r.run([Keyframe(squeeze, proto.lift_s, move_s=proto.lift_s, wrist=T, label="lift"),
-                Keyframe(squeeze, 0.5, label="hold")])
+    tr = r.run([Keyframe(squeeze, proto.lift_s, move_s=proto.lift_s, wrist=T, powered=powered,
+                         label="lift"),
+                Keyframe(squeeze, 0.5, powered=powered, label="hold")])
     z1 = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)[0][2]
     res.lift_rise_mm = round((z1 - z0) * 1e3, 3)
     if tr.status != "ok" or z1 - z0 <= proto.min_rise_m:

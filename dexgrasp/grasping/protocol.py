@@ -50,6 +50,9 @@ class Protocol:
     min_rise_m: float = 0.03
     gravity: bool = False
     world_overrides: tuple = ()        # named WorldConfig overrides (reported)
+    release: str = "settle"            # the object's fixture lets go: "settle" (after the
+    #                                    last keyframe) or "squeeze" (as the squeeze begins)
+    fail_fast: bool = False            # stop at the first failure (screening in dexgrasp plan)
 
     def to_dict(self) -> dict:
         d = asdict(self)

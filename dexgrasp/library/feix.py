@@ -27,7 +27,9 @@ __all__ = ["CATEGORIES", "OPPOSITIONS", "THUMB_POSITIONS", "FeixGrasp", "FEIX_TA
            "feix_grasp", "slugify", "vf_digits", "vf_links", "hint", "check_feix_block",
            "check_contact_groups"]
 
-_FILE_RE = re.compile(r"^(\d{2})_([a-z0-9]+(?:_[a-z0-9]+)*)\.yaml$")
+#: ``NN_snake_name.yaml`` (grasp_library/feix) or ``NN_snake_name__object.yaml`` (a grasp type
+#: on another object, e.g. grasp_library/daily/01_large_diameter__soda_can.yaml)
+_FILE_RE = re.compile(r"^(\d{2})_([a-z0-9]+(?:_[a-z0-9]+)*)(?:__([a-z0-9_]+))?\.yaml$")
 
 CATEGORIES: tuple[str, ...] = ("power", "intermediate", "precision")
 OPPOSITIONS: tuple[str, ...] = ("palm", "pad", "side")
@@ -183,8 +185,8 @@ def check_feix_block(file: str, feix, ok) -> tuple[list[tuple[tuple, str]], Feix
     m = _FILE_RE.match(name)
     grasp = None
     if not m:
-        out.append((("feix",), f"file name '{name}' is not NN_snake_name.yaml "
-                               f"(e.g. 01_large_diameter.yaml)"))
+        out.append((("feix",), f"file name '{name}' is not NN_snake_name.yaml or "
+                               f"NN_snake_name__object.yaml (e.g. 01_large_diameter.yaml)"))
     elif not 1 <= int(m[1]) <= len(FEIX_TABLE):
         out.append((("feix",), f"file name '{name}': no Feix grasp number {m[1]} (01..33)"))
     else:
@@ -254,6 +256,11 @@ def check_contact_groups(groups, grasp: FeixGrasp | None, ok) -> list[tuple[tupl
         if ok(p + ("min",)) and ok(p + ("links",)) and n_min > len(set(links)):
             out.append((p + ("min",), f"min {n_min} exceeds the number of links "
                                       f"({len(set(links))})"))
+        n_dig = g.get("min_digits", 1)
+        digits = {str(ln).split("_")[0] for ln in links}
+        if ok(p + ("min_digits",)) and ok(p + ("links",)) and n_dig > len(digits):
+            out.append((p + ("min_digits",), f"min_digits {n_dig} exceeds the number of "
+                                             f"digits of the links ({len(digits)})"))
     if grasp is not None and isinstance(groups, list) and ok(("expected_contacts",)) and \
             2 not in vfs:
         out.append((("expected_contacts",), f"needs a group for VF2 ({grasp.virtual_fingers}) "

@@ -103,7 +103,11 @@ POSTURE_SCHEMA: dict = {
                     "links": {"type": "array", "minItems": 1, "items": {"type": "string"},
                               "description": "hand link names"},
                     "min": {"type": "integer", "minimum": 1, "default": 1,
-                            "description": "how many of the links must touch"}}}},
+                            "description": "how many of the links must touch"},
+                    "min_digits": {"type": "integer", "minimum": 1, "default": 1,
+                                   "description": "how many distinct digits of the links "
+                                                  "(thumb, index, middle, ring, little; the "
+                                                  "palm counts as one) must touch"}}}},
         "notes": {"type": "string", "default": "", "description": "free text"},
     },
 }

@@ -46,9 +46,9 @@ from dexgrasp.library.jsonschema import (
 from dexgrasp.yamlio import Located, load_yaml
 
 __all__ = ["STAGES", "REQUIRED_STAGES", "SCHEMA_COMMENT", "POSTURE_SCHEMA", "LibraryError",
-           "PostureKeyframe", "ContactGroup", "Posture", "library_dir", "actuator_limits_deg",
-           "posture_files", "validate_file", "validate_paths", "load_posture", "load_library",
-           "find_posture"]
+           "PostureKeyframe", "ContactGroup", "digit_of", "Posture", "library_dir",
+           "actuator_limits_deg", "posture_files", "validate_file", "validate_paths",
+           "load_posture", "load_library", "find_posture"]
 
 _LIMIT_TOL_DEG = 1e-6  # slack on the actuator-range check [deg] (round-off of rad <-> deg)
 
@@ -74,11 +74,28 @@ class PostureKeyframe:
 
 @dataclass(frozen=True)
 class ContactGroup:
-    """At least ``min`` of ``links`` of virtual finger ``vf`` must touch the object."""
+    """At least ``min`` of ``links`` of virtual finger ``vf`` must touch the object, on at
+    least ``min_digits`` distinct digits (:func:`digit_of`)."""
 
     vf: int
     links: tuple[str, ...]
     min: int
+    min_digits: int = 1
+
+    def unmet(self, touching) -> str | None:
+        """Why ``touching`` (link names) does not meet the group, or ``None``."""
+        hit = [ln for ln in self.links if ln in touching]
+        digits = sorted({digit_of(ln) for ln in hit})
+        if len(hit) < self.min or len(digits) < self.min_digits:
+            return (f"VF{self.vf}: {len(hit)} of {list(self.links)} touch the object "
+                    f"({', '.join(hit) or 'none'}; digits {', '.join(digits) or 'none'}), "
+                    f"need {self.min} link(s) on {self.min_digits} digit(s)")
+        return None
+
+
+def digit_of(link: str) -> str:
+    """The digit a link belongs to: ``thumb``, ``index``, ..., or ``palm``."""
+    return link.split("_")[0]
 
 
 @dataclass(frozen=True)
@@ -134,7 +151,8 @@ class Posture:
                            "actuators_deg": {n: round(float(np.degrees(v)), 6) for n, v in
                                              zip(ACTUATOR_NAMES, k.actuators, strict=True)}}
                           for k in self.keyframes],
-            "expected_contacts": [{"vf": c.vf, "links": list(c.links), "min": c.min}
+            "expected_contacts": [{"vf": c.vf, "links": list(c.links), "min": c.min,
+                                   "min_digits": c.min_digits}
                                   for c in self.expected_contacts],
             "notes": self.notes}
 
@@ -207,7 +225,8 @@ def _build(loc: Located, grasp: FeixGrasp) -> Posture:
                                                     np.radians(hp["rpy_deg"]))),
         approach_offset=_readonly(np.array(ap["offset_mm"]) * 1e-3),
         approach_duration_s=float(ap["duration_s"]), keyframes=tuple(kfs),
-        expected_contacts=tuple(ContactGroup(g["vf"], tuple(g["links"]), g.get("min", 1))
+        expected_contacts=tuple(ContactGroup(g["vf"], tuple(g["links"]), g.get("min", 1),
+                                             g.get("min_digits", 1))
                                 for g in data["expected_contacts"]),
         notes=data["notes"])
 
@@ -232,6 +251,11 @@ def _load(path) -> tuple[list[SpecError], Posture | None]:
     if isinstance(obj, str) and ok(("object",)) and obj not in (known := _known_objects()):
         more.append((("object",), f"unknown object '{obj}': no folder objects/{obj}"
                                   f"{hint(obj, known)}"))
+    from dexgrasp.library.feix import _FILE_RE
+    m = _FILE_RE.match(Path(loc.file).name)
+    if m and m[3] and isinstance(obj, str) and ok(("object",)) and obj != m[3]:
+        more.append((("object",), f"object '{obj}' does not match the file name "
+                                  f"'{Path(loc.file).name}' (expects object '{m[3]}')"))
     more += _check_keyframes(data.get("keyframes"), ok)
     more += check_contact_groups(data.get("expected_contacts"), grasp, ok)
     errors = sorted((loc.error(p, m) for p, m in found + more), key=lambda e: e.line or 0)

@@ -141,7 +141,7 @@ class Rollout:
                                           [0, 0, 0], [0, 0, 0], pos, childFrameOrientation=quat,
                                           physicsClientId=self.cid)
             p.changeConstraint(self.arm, maxForce=2000.0, physicsClientId=self.cid)
-        self._base0 = base
+        self._wrist_T = base  # the commanded wrist (palm) pose; wrist ramps start here
         self._link_ids = sorted(i for i in self.hand.link_index.values())
         self._link_names = {v: k for k, v in self.hand.link_index.items()}
         self.channel_hooks: dict[str, Callable[[Rollout], np.ndarray | float]] = {}
@@ -193,7 +193,7 @@ class Rollout:
         lo = self.kin.joint_limits.lo - JOINT_LIMIT_SLACK
         hi = self.kin.joint_limits.hi + JOINT_LIMIT_SLACK
         step = 0
-        T_prev = self._base0
+        T_prev = self._wrist_T
         try:
             for kf in keyframes:
                 a_from = self.motors.target.copy()
@@ -223,7 +223,7 @@ class Rollout:
                                            "deg, far past its limit")
                     if step % self.record_every == 0:
                         self._record(rec, a, drive, start)
-                T_prev = T_to
+                T_prev = self._wrist_T = T_to
         except TrialFailure as exc:
             trace.status, trace.reason = "failed", str(exc)
         trace.channels = {k: np.asarray(v) for k, v in rec.items()}
@@ -255,13 +255,19 @@ class Rollout:
 
     def save(self) -> tuple:
         """Snapshot of the simulator and motor-layer state (see :meth:`restore`)."""
-        return (p.saveState(physicsClientId=self.cid), self.drive.snapshot(), self.world.t)
+        return (p.saveState(physicsClientId=self.cid), self.drive.snapshot(), self.world.t,
+                self._wrist_T)
 
     def restore(self, snap: tuple) -> None:
-        state, drive, t = snap
+        state, drive, t, self._wrist_T = snap
         p.restoreState(stateId=state, physicsClientId=self.cid)
         self.drive.restore(drive)
         self.world.t = t
+
+    def set_wrist(self, T) -> None:
+        """Place the wrist (palm) at ``T`` (4x4, world) now; later wrist ramps start here."""
+        self._wrist_T = np.asarray(T, dtype=float)
+        self._wrist(self._wrist_T)
 
     def link_poses(self) -> dict[str, np.ndarray]:
         return link_poses(self.hand)

@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 70.6, thumb_ip: 80, index_mcp: 73.6, index_pip: 42.9, middle_mcp: 73.6, middle_pip: 42.9, ring_mcp: 56.2, ring_pip: 43.8, little_mcp: 41.5, little_pip: 42.6}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 6}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Power wrap of a 75 mm cylinder lying across the palm (axis along the palm's radial-ulnar
   direction). The four fingers wrap from the distal side with proximal, middle and distal

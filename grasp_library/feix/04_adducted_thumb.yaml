@@ -1,25 +1,27 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #4 Adducted Thumb: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #4 Adducted Thumb: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 4, name: Adducted Thumb, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: "1"}
 object: prim_cylinder_adducted
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-35.1, -87.5, 0]
-  rpy_deg: [-90, 0, 0]
+  position_mm: [-35.1, -87.5, 0.0]
+  rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 69, index_mcp: 91.5, index_pip: 78.1, middle_mcp: 91.5, middle_pip: 78.1, ring_mcp: 62.5, ring_pip: 78.6, little_mcp: 41.3, little_pip: 75.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 65, index_mcp: 95.5, index_pip: 82.1, middle_mcp: 95.5, middle_pip: 82.1, ring_mcp: 66.5, ring_pip: 82.6, little_mcp: 45.3, little_pip: 79.7}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 57.0, thumb_mcp: 12.0, thumb_ip: 12.0, index_mcp: 103.5, index_pip: 89.02, middle_mcp: 103.5, middle_pip: 89.02, ring_mcp: 74.5, ring_pip: 89.02, little_mcp: 53.3, little_pip: 87.7}}
 expected_contacts:
   - {vf: 1, links: [palm], min: 1}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 6}
-  - {vf: 3, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
+  - {vf: 3, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1, min_digits: 1}
 notes: >-
   Adducted-thumb wrap of a 35 mm cylinder: palm and wrapped fingers oppose (VF1 palm, VF2
   2-5); the adducted thumb (VF3) lies along the object and presses its side instead of
-  wrapping around it. Kinematic search: links within 1 mm of the object at the grasp
-  keyframe: index_distal, index_proximal, little_distal, little_proximal, middle_distal,
-  middle_proximal, palm, ring_distal, ring_proximal, thumb_distal.
+  wrapping around it. Kinematic search: links within 1 mm of the object at the grasp keyframe:
+  index_distal, index_proximal, little_distal, little_proximal, middle_distal,
+  middle_proximal, palm, ring_distal, ring_proximal, thumb_distal. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 0, 2 screened rollouts): squeeze 12 deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS.

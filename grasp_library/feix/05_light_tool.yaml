@@ -1,24 +1,29 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #5 Light Tool: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
-feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: "(1)"}
+# Feix #5 Light Tool: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
+feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: (1)}
 object: prim_tool_handle
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-30.1, -92.1, -16.2]
-  rpy_deg: [-80, 0, 0]
+  position_mm: [-26.1, -96.04, -16.89]
+  rpy_deg: [-80.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 56.9, index_mcp: 93.9, index_pip: 89, middle_mcp: 76.4, middle_pip: 89, ring_mcp: 42.9, ring_pip: 89, little_mcp: 25.2, little_pip: 81.9}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 52.9, index_mcp: 97.9, index_pip: 89, middle_mcp: 80.4, middle_pip: 89, ring_mcp: 46.9, ring_pip: 89, little_mcp: 29.2, little_pip: 85.9}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 16.9, thumb_mcp: 40.0, thumb_ip: 40.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 116.4, middle_pip: 89.02, ring_mcp: 82.9, ring_pip: 89.02, little_mcp: 65.2, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm], min: 1}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 6}
-  - {vf: 3, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
+  - {vf: 3, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1, min_digits: 1}
 notes: >-
   Light tool: a 25 mm rounded handle held obliquely in the fingers against the palm, the
   adducted thumb (optional VF3) resting on the side of the handle. Kinematic search: links
   within 1 mm of the object at the grasp keyframe: index_proximal, little_distal,
-  little_middle, little_proximal, middle_proximal, palm, ring_proximal, thumb_distal.
+  little_middle, little_proximal, middle_proximal, palm, ring_proximal, thumb_distal. Tuned by
+  `dexgrasp plan tune` (protocol dexgrasp, seed 0, 12 screened rollouts): squeeze 40 deg,
+  offset (4.0, 0.0, -4.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result
+  FAIL: VF1: 0 of ['palm'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
+  disturbance +x: drift 3.2 mm, rot 15.2 deg; disturbance -x: drift 3.2 mm, rot 15.2 deg;
+  disturbance +z: drift 3.2 mm, rot 15.2 deg.

@@ -1,23 +1,28 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #6 Prismatic 4 Finger: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #6 Prismatic 4 Finger: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 6, name: Prismatic 4 Finger, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: abducted}
 object: prim_cylinder_prismatic
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-65, -125, 0]
-  rpy_deg: [-90, 0, 0]
+  position_mm: [-61.0, -125.0, 0.0]
+  rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 10, index_mcp: 20, middle_mcp: 20, ring_mcp: 20, little_mcp: 20}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 17.3, thumb_mcp: 5.9, thumb_ip: 2.9, index_mcp: 71.2, index_pip: 20.5, middle_mcp: 71.2, middle_pip: 20.5, ring_mcp: 62.9, ring_pip: 17.2, little_mcp: 54.9, little_pip: 14}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 21.3, thumb_mcp: 9.9, thumb_ip: 6.9, index_mcp: 75.2, index_pip: 24.5, middle_mcp: 75.2, middle_pip: 24.5, ring_mcp: 66.9, ring_pip: 21.2, little_mcp: 58.9, little_pip: 18}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 10, index_mcp: 20, middle_mcp: 20, ring_mcp: 20, little_mcp: 20}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 17.3, thumb_mcp: 5.9, thumb_ip: 2.9, index_mcp: 71.2, index_pip: 20.5, middle_mcp: 71.2, middle_pip: 20.5, ring_mcp: 62.9, ring_pip: 17.2, little_mcp: 54.9, little_pip: 14, thumb_abd: 60.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 42.3, thumb_mcp: 30.9, thumb_ip: 27.9, index_mcp: 96.2, index_pip: 45.5, middle_mcp: 96.2, middle_pip: 45.5, ring_mcp: 87.9, ring_pip: 42.2, little_mcp: 79.9, little_pip: 39.0, thumb_abd: 60.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
-  - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 3}
+  - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
 notes: >-
   Prismatic 4 finger: a 15 mm rod held between the four fingertips and the thumb tip, away
   from the palm; MCPs flexed, PIPs moderately flexed so the pads face the thumb. Kinematic
-  search: links within 1 mm of the object at the grasp keyframe: index_distal,
-  little_distal, middle_distal, ring_distal, thumb_distal.
+  search: links within 1 mm of the object at the grasp keyframe: index_distal, little_distal,
+  middle_distal, ring_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
+  seed 0, 9 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +12 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the
+  object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
+  'middle_distal', 'ring_distal', 'little_distal'] touch the object (none; digits none), need
+  4 link(s) on 4 digit(s); disturbance +x: object prim_cylinder_prismatic flung away; di.

@@ -1,22 +1,28 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #7 Prismatic 3 Finger: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #7 Prismatic 3 Finger: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 7, name: Prismatic 3 Finger, category: precision, opposition: pad, virtual_fingers: "2-4", thumb: abducted}
 object: prim_cylinder_prismatic
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-65, -125, 5]
-  rpy_deg: [-90, 0, 0]
+  position_mm: [-65.0, -125.0, 5.0]
+  rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 10, index_mcp: 20, middle_mcp: 20, ring_mcp: 20, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 17.3, thumb_mcp: 5.9, thumb_ip: 2.9, index_mcp: 71.2, index_pip: 20.5, middle_mcp: 71.2, middle_pip: 20.5, ring_mcp: 62.9, ring_pip: 17.2}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 21.3, thumb_mcp: 9.9, thumb_ip: 6.9, index_mcp: 75.2, index_pip: 24.5, middle_mcp: 75.2, middle_pip: 24.5, ring_mcp: 66.9, ring_pip: 21.2}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 10, index_mcp: 20, middle_mcp: 20, ring_mcp: 20, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 17.3, thumb_mcp: 5.9, thumb_ip: 2.9, index_mcp: 71.2, index_pip: 20.5, middle_mcp: 71.2, middle_pip: 20.5, ring_mcp: 62.9, ring_pip: 17.2, thumb_abd: 48.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 57.3, thumb_mcp: 45.9, thumb_ip: 42.9, index_mcp: 111.2, index_pip: 60.5, middle_mcp: 111.2, middle_pip: 60.5, ring_mcp: 102.9, ring_pip: 57.2}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
-  - {vf: 2, links: [index_distal, middle_distal, ring_distal], min: 2}
+  - {vf: 2, links: [index_distal, middle_distal, ring_distal], min: 3, min_digits: 3}
 notes: >-
   Prismatic 3 finger: as #6 with index, middle and ring; the little finger is curled out of
   the way. Kinematic search: links within 1 mm of the object at the grasp keyframe:
-  index_distal, middle_distal, ring_distal, thumb_distal.
+  index_distal, middle_distal, ring_distal, thumb_distal. Tuned by `dexgrasp plan tune`
+  (protocol dexgrasp, seed 0, 12 screened rollouts): squeeze 40 deg, offset (0.0, 0.0, 0.0)
+  mm, finger abduction x1, thumb_abd -12 deg; full-protocol result FAIL: VF1: 0 of
+  ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0
+  of ['index_distal', 'middle_distal', 'ring_distal'] touch the object (none; digits none),
+  need 3 link(s) on 3 digit(s); disturbance +x: object prim_cylinder_prismatic flung away;
+  disturbance -x: obj.

@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 21.8, index_mcp: 12.1, index_pip: 65}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
-  - {vf: 2, links: [index_distal], min: 1}
+  - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
 notes: >-
   Palmar pinch of a coin between the pads of the thumb and the index finger; the index curls
   mainly at the PIP to bring its pad onto the nearly straight thumb (the hand's opposition,

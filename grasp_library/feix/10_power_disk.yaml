@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 41.9, thumb_ip: 80, index_mcp: 30.2, index_pip: 89, middle_mcp: 20.5, middle_pip: 89, ring_mcp: 17.9, ring_pip: 71.5, little_mcp: 22.2, little_pip: 89}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Power disk: a 70 mm disc flat on the palm, the spread fingers curl over its rim and press
   the outer face; the abducted thumb braces the rim on the proximal-radial side. Kinematic

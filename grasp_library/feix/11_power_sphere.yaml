@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 79, thumb_ip: 80, index_mcp: 120, index_pip: 79.3, middle_mcp: 120, middle_pip: 49.7, ring_mcp: 95.1, ring_pip: 44.1, little_mcp: 86.2, little_pip: 45}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 6}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Power sphere: a 70 mm sphere in the palm, fingers spread and wrapped around it, the
   abducted thumb closing from below. Kinematic search: links within 1 mm of the object at

@@ -1,23 +1,28 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #15 Fixed Hook: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #15 Fixed Hook: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 15, name: Fixed Hook, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted}
 object: prim_hook_bar
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-20, -125, 0]
-  rpy_deg: [-90, 0, 0]
+  position_mm: [-20.0, -125.0, 0.0]
+  rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_cmc: 60}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {index_pip: 85.2, middle_pip: 85.2, ring_pip: 57.8, little_pip: 25.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_pip: 89, middle_pip: 89, ring_pip: 61.8, little_pip: 29.7}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 12.0, index_pip: 89.02, middle_mcp: 12.0, middle_pip: 89.02, ring_mcp: 12.0, ring_pip: 69.8, little_mcp: 12.0, little_pip: 37.7}}
 expected_contacts:
-  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Fixed hook: a 20 mm bar hangs in the flexed middle and distal phalanges (MCPs extended,
-  PIP/DIP flexed), palm and thumb free; the thumb is tucked across the palm below the bar.
-  The bar would hang under gravity: the squeeze only tightens the hook. Kinematic search:
-  links within 1 mm of the object at the grasp keyframe: index_distal, index_middle,
-  little_middle, middle_distal, middle_middle, ring_middle.
+  PIP/DIP flexed), palm and thumb free; the thumb is tucked across the palm below the bar. The
+  bar would hang under gravity: the squeeze only tightens the hook. Kinematic search: links
+  within 1 mm of the object at the grasp keyframe: index_distal, index_middle, little_middle,
+  middle_distal, middle_middle, ring_middle. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
+  seed 0, 9 screened rollouts): squeeze 12 deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +0 deg; full-protocol result FAIL: VF2: 0 of ['index_middle', 'index_distal',
+  'middle_middle', 'middle_distal', 'ring_middle', 'ring_distal', 'little_middle',
+  'little_distal'] touch the object (none; digits none), need 4 link(s) on 4 digit(s);
+  disturbance +x: object prim_hook_bar flung away; disturbance -x: object prim_hook_bar flung.

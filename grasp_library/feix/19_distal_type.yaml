@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 16.6, thumb_mcp: 7.8, thumb_ip: 5.9, index_mcp: 23, index_pip: 21.9, middle_mcp: 26.6, middle_pip: 16.6, ring_mcp: 48.2, ring_pip: 72.4, little_mcp: 113, little_pip: 89}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
-  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 2}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Distal type (scissors): first guess only holds the scissors' ring handles between the
   thumb and finger pads; threading thumb and fingers through the rings needs tuning in

@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #20 Writing Tripod: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #20 Writing Tripod: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 20, name: Writing Tripod, category: precision, opposition: side, virtual_fingers: "3", thumb: abducted}
 object: prim_rod_pen
 hand_pose:            # the palm frame in the object frame
@@ -10,14 +10,19 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 20, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -10, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_mcp: 7.3, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 10.1, middle_pip: 45.1}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 11.3, index_mcp: 14.1, index_pip: 79.8, middle_mcp: 14.1, middle_pip: 49.1}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -5.0, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_mcp: 7.3, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 10.1, middle_pip: 45.1, thumb_abd: 32.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 47.3, thumb_ip: 40.0, index_mcp: 50.1, index_pip: 89.02, middle_mcp: 50.1, middle_pip: 85.1}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
-  - {vf: 2, links: [middle_middle, middle_distal], min: 1}
+  - {vf: 2, links: [middle_middle, middle_distal], min: 1, min_digits: 1}
 notes: >-
   Writing tripod: a pen between the thumb pad and the middle finger (VF2), the index pad on
-  top (the taxonomy lists only VF1 thumb and VF2 middle, so the index contact is not
-  listed); ring and little curled away. Kinematic search: links within 1 mm of the object at
-  the grasp keyframe: index_distal, middle_distal, thumb_distal.
+  top (the taxonomy lists only VF1 thumb and VF2 middle, so the index contact is not listed);
+  ring and little curled away. Kinematic search: links within 1 mm of the object at the grasp
+  keyframe: index_distal, middle_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol
+  dexgrasp, seed 0, 9 screened rollouts): squeeze 40 deg, offset (0.0, 0.0, 0.0) mm, finger
+  abduction x0.5, thumb_abd +12 deg; full-protocol result FAIL: disturbance +x: drift 0.6 mm,
+  rot 36.9 deg; disturbance -x: drift 1.8 mm, rot 36.4 deg; disturbance +y: drift 1.6 mm, rot
+  41.3 deg; disturbance -y: drift 0.9 mm, rot 36.6 deg; disturbance +z: drift 4.2 mm, rot 22.8
+  deg.

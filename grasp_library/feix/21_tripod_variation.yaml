@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #21 Tripod Variation: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #21 Tripod Variation: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 21, name: Tripod Variation, category: intermediate, opposition: side, virtual_fingers: "3-4", thumb: abducted}
 object: prim_rod_pen
 hand_pose:            # the palm frame in the object frame
@@ -12,13 +12,18 @@ approach:
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 40, thumb_cmc: 2, thumb_mcp: 12, index_mcp: 30, index_pip: 30, middle_abd: -10, middle_mcp: 16, middle_pip: 24, ring_abd: 10, ring_mcp: 16, ring_pip: 30, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 2.3, thumb_mcp: 14, middle_mcp: 46.5, middle_pip: 69.8, ring_mcp: 20.9, ring_pip: 39.2}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 6.3, thumb_mcp: 18, middle_mcp: 50.5, middle_pip: 73.8, ring_mcp: 24.9, ring_pip: 43.2}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 14.3, thumb_mcp: 26.0, thumb_ip: 12.0, middle_mcp: 58.5, middle_pip: 81.8, ring_mcp: 32.9, ring_pip: 51.2}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
-  - {vf: 2, links: [middle_middle, middle_distal, ring_middle, ring_distal], min: 2}
+  - {vf: 2, links: [middle_middle, middle_distal, ring_middle, ring_distal], min: 2, min_digits: 2}
 notes: >-
   Tripod variation: a pen held between the thumb pad and the middle and ring fingers (VF2
   3-4), the index resting on top; little curled away. Weak first guess: the thumb does not
-  reach the pen kinematically. Kinematic search: links within 1 mm of the object at the
-  grasp keyframe: middle_distal, ring_distal, ring_middle. Not reached kinematically: VF1
-  (to tune in simulation).
+  reach the pen kinematically. Kinematic search: links within 1 mm of the object at the grasp
+  keyframe: middle_distal, ring_distal, ring_middle. Not reached kinematically: VF1 (to tune
+  in simulation). Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 9 screened
+  rollouts): squeeze 12 deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg;
+  full-protocol result FAIL: VF1: 0 of ['thumb_distal', 'thumb_proximal'] touch the object
+  (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['middle_middle',
+  'middle_distal', 'ring_middle', 'ring_distal'] touch the object (none; digits none), need 2
+  link(s) on 2 digit(s); disturbance +x: object prim_rod_pen flung aw.

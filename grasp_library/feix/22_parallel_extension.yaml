@@ -1,25 +1,31 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #22 Parallel Extension: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #22 Parallel Extension: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 22, name: Parallel Extension, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: adducted}
 object: prim_plate
 hand_pose:            # the palm frame in the object frame
-  position_mm: [15, -144.3, 89.9]
-  rpy_deg: [-180, -30, 90]
+  position_mm: [15.0, -144.3, 89.9]
+  rpy_deg: [-180.0, -30.0, 90.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: -10, index_mcp: 30, middle_mcp: 30, ring_mcp: 30, little_mcp: 30}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {middle_mcp: 56.9, ring_mcp: 44.6, little_mcp: 37.4}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {middle_mcp: 60.9, ring_mcp: 48.6, little_mcp: 41.4}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 12.0, thumb_ip: 12.0, index_mcp: 42.0, index_pip: 12.0, middle_mcp: 68.9, middle_pip: 12.0, ring_mcp: 56.6, ring_pip: 12.0, little_mcp: 49.4, little_pip: 12.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
-  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 3}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Parallel extension: a plate edge held between the thumb pad (adducted, under) and the pads
   of the four fingers, which are flexed mainly at the MCPs with nearly straight PIPs. In the
-  kinematic model the thumb tip overlaps the index proximal phalanx by about 2 mm at the
-  grasp keyframe: to be tuned. Kinematic search: links within 1 mm of the object at the
-  grasp keyframe: little_middle, middle_middle, middle_proximal, ring_middle, thumb_distal.
-  The search found no posture free of self-collision or approach collision; tune before use.
+  kinematic model the thumb tip overlaps the index proximal phalanx by about 2 mm at the grasp
+  keyframe: to be tuned. Kinematic search: links within 1 mm of the object at the grasp
+  keyframe: little_middle, middle_middle, middle_proximal, ring_middle, thumb_distal. The
+  search found no posture free of self-collision or approach collision; tune before use. Tuned
+  by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 9 screened rollouts): squeeze 12 deg,
+  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL:
+  VF1: 0 of ['thumb_distal', 'thumb_proximal'] touch the object (none; digits none), need 1
+  link(s) on 1 digit(s); VF2: 0 of ['index_middle', 'index_distal', 'middle_middle',
+  'middle_distal', 'ring_middle', 'ring_distal', 'little_middle', 'little_distal'] touch the
+  object (none; digits none), need 4 l.

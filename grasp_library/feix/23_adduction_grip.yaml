@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_abd: -2.8, middle_abd: -4.9}}
 expected_contacts:
   - {vf: 1, links: [middle_middle, middle_distal], min: 1}
-  - {vf: 2, links: [index_middle, index_distal], min: 1}
+  - {vf: 2, links: [index_middle, index_distal], min: 1, min_digits: 1}
 notes: >-
   Adduction grip: a pen held between the sides of the index and middle middle phalanges by
   the abduction servos (index ulnar, middle radial), perpendicular to the palm; thumb not

@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #29 Stick: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #29 Stick: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 29, name: Stick, category: intermediate, opposition: side, virtual_fingers: "2", thumb: adducted}
 object: prim_stick
 hand_pose:            # the palm frame in the object frame
@@ -10,13 +10,15 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -60, index_mcp: 27.9, index_pip: 44.5, middle_abd: -30.1, middle_mcp: 110, middle_pip: 85, ring_abd: 23, ring_mcp: 110, ring_pip: 85, little_abd: 17.9, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 1.8, index_mcp: 30.4, index_pip: 48.5}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 5.8, index_mcp: 34.4, index_pip: 52.5}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 26.8, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 55.4, index_pip: 73.5}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
 notes: >-
   Stick: a 12 mm stick pressed by the thumb pad against the radial side of the curled index
-  (as in the lateral pinch), the stick running across the hand. Kinematic search: links
-  within 1 mm of the object at the grasp keyframe: index_middle, thumb_distal.
+  (as in the lateral pinch), the stick running across the hand. Kinematic search: links within
+  1 mm of the object at the grasp keyframe: index_middle, thumb_distal. Tuned by `dexgrasp
+  plan tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze 25 deg, offset (0.0,
+  0.0, 0.0) mm, finger abduction x0, thumb_abd +0 deg; full-protocol result PASS.

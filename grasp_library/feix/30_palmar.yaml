@@ -1,25 +1,31 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #30 Palmar: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #30 Palmar: kinematic first guess, tuned in simulation by
+# `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
 feix: {id: 30, name: Palmar, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted}
 object: prim_plate
 hand_pose:            # the palm frame in the object frame
-  position_mm: [60, -43, -21.6]
-  rpy_deg: [-45, -90, -45]
+  position_mm: [60.0, -43.0, -17.6]
+  rpy_deg: [-45.0, -90.0, -45.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 26, index_pip: 64, middle_mcp: 118.6, middle_pip: 89, ring_mcp: 65.1, ring_pip: 89, little_mcp: 38.7, little_pip: 89}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 30, index_pip: 68, middle_mcp: 120, middle_pip: 89, ring_mcp: 69.1, ring_pip: 89, little_mcp: 42.7, little_pip: 89}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 12.0, thumb_ip: 12.0, index_mcp: 38.0, index_pip: 76.0, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 77.1, ring_pip: 89.02, little_mcp: 50.7, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 3}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Palmar: a flat plate pressed against the palm by the fingers curled over its distal edge,
-  the plate shifted ulnarly so that the adducted thumb (at rest) stays beside its radial
-  edge. The resting thumb lies in the index finger's flexion path, so the index stops on the
-  thumb: to be tuned (e.g. thumb slightly abducted). Kinematic search: links within 1 mm of
-  the object at the grasp keyframe: little_proximal, middle_proximal, palm, ring_proximal.
-  The search found no posture free of self-collision or approach collision; tune before use.
+  the plate shifted ulnarly so that the adducted thumb (at rest) stays beside its radial edge.
+  The resting thumb lies in the index finger's flexion path, so the index stops on the thumb:
+  to be tuned (e.g. thumb slightly abducted). Kinematic search: links within 1 mm of the
+  object at the grasp keyframe: little_proximal, middle_proximal, palm, ring_proximal. The
+  search found no posture free of self-collision or approach collision; tune before use. Tuned
+  by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 9 screened rollouts): squeeze 12 deg,
+  offset (4.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL:
+  VF1: 0 of ['palm', 'thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object
+  (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_proximal',
+  'index_middle', 'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal',
+  'ring_proximal', 'ring_middle', 'ring_distal'.

@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 10.2, thumb_mcp: 4.6, thumb_ip: 4.3, index_mcp: 9.8, index_pip: 21.3}}
 expected_contacts:
   - {vf: 1, links: [thumb_proximal, thumb_distal], min: 1}
-  - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
 notes: >-
   Ring: the 40 mm ring held between the thumb and the curled index finger (VF2 2), the other
   fingers curled away. Kinematic search: links within 1 mm of the object at the grasp

@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 11.1, index_mcp: 27.5, index_pip: 56.9}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
-  - {vf: 2, links: [index_distal], min: 1}
+  - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
 notes: >-
   Inferior pincer: a 6 mm bead between the thumb pad and the pad of a less curled index
   finger (pads rather than tips); other fingers curled away. Kinematic search: links within

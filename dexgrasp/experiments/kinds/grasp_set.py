@@ -23,6 +23,9 @@ PARAMS = {
                                   "hard"),
     "render": (bool, True, "save a picture of each grasped state"),
     "image_px": (int, 240, "picture size [px]", 64, 1024),
+    "pose_noise_mm": (float, 0.0, "std of a Gaussian shift of the palm [mm] per palm axis, for "
+                                  "repeats >= 1 of `trials: N` (repeat 0 is the nominal pose)",
+                      0.0, 50.0),
 }
 CATEGORY_RGB = {"power": (0.75, 0.85, 1.0), "intermediate": (0.78, 0.95, 0.78),
                 "precision": (1.0, 0.86, 0.70)}
@@ -45,11 +48,25 @@ def make_trials(config):
     return [TrialSpec(trial_id=f.stem, params={"file": str(f)}) for f in _files(config)]
 
 
+def _perturbed(posture, trial, seed, noise_mm):
+    """The posture with its palm shifted by seeded N(0, noise) [mm] along each palm axis
+    (repeat 0 and zero noise: unchanged). Returns the posture and the shift [mm]."""
+    if noise_mm <= 0 or trial.repeat == 0:
+        return posture, [0.0, 0.0, 0.0]
+    from dataclasses import replace
+
+    from dexgrasp.kinematics.chain import transform
+    d = np.random.default_rng(seed).normal(0.0, noise_mm, 3)
+    T = posture.hand_pose_T_object_palm @ transform(d * 1e-3)
+    return replace(posture, hand_pose_T_object_palm=T), [round(float(v), 3) for v in d]
+
+
 def run_trial(config, trial, seed, trial_dir):
     from dexgrasp.grasping.check import check_posture
     from dexgrasp.library.posture import load_posture
     prm = config["params"]
-    posture = load_posture(trial.params["file"])
+    posture, shift = _perturbed(load_posture(trial.params["file"]), trial, seed,
+                                prm["pose_noise_mm"])
     res, r = check_posture(posture, prm["protocol"], keep_open=True)
     artifacts = []
     try:
@@ -62,9 +79,21 @@ def run_trial(config, trial, seed, trial_dir):
     finally:
         r.close()
     d = res.to_dict()
-    d.update(category=posture.feix.category, name=posture.feix.name)
+    d.update(category=posture.feix.category, name=posture.feix.name,
+             feix_type=f"{posture.feix.id:02d} {posture.feix.name}", palm_shift_mm=shift)
     return {"passed": res.passed, "reason": "; ".join(res.reasons) or None, "metrics": d,
             "artifacts": artifacts}
+
+
+def _rate(records, key) -> dict[str, str]:
+    """``{value of metrics[key]: "passed/total"}``, sorted by value."""
+    out: dict[str, list[int]] = {}
+    for r in records:
+        k = str(r["metrics"].get(key, "?"))
+        out.setdefault(k, [0, 0])
+        out[k][0] += bool(r["passed"])
+        out[k][1] += 1
+    return {k: f"{v[0]}/{v[1]}" for k, v in sorted(out.items())}
 
 
 def summarize(config, records):
@@ -78,6 +107,7 @@ def summarize(config, records):
     return {"protocol": config["params"]["protocol"],
             "passed": sum(bool(r["passed"]) for r in ok), "total": len(records),
             "by_category": {k: f"{v[0]}/{v[1]}" for k, v in sorted(by_cat.items())},
+            "by_type": _rate(ok, "feix_type"), "by_object": _rate(ok, "object"),
             "failures": {r["trial_id"]: r.get("reason") for r in records if not r["passed"]},
             "median_epsilon": float(np.median([r["metrics"]["epsilon"] for r in ok
                                                if r["metrics"].get("epsilon") is not None]))
@@ -102,7 +132,10 @@ def plots(config, records, run_dir):
             ax.imshow(mpimg.imread(Path(run_dir) / art[0]))
         eps = m.get("epsilon")
         drift = m.get("drift_mm")
-        ax.set_title(f"{m.get('feix_id', '')} {m.get('name', rec['trial_id'])}"[:26], fontsize=7)
+        title = f"{m.get('feix_id', '')} {m.get('name', rec['trial_id'])}"
+        if "__" in rec["trial_id"]:   # a grasp type on another object: name the object
+            title = f"{m.get('feix_id', '')} {m.get('object', '')}"
+        ax.set_title(title[:26], fontsize=7)
         ax.set_xlabel(f"{'PASS' if rec.get('passed') else 'FAIL'}  drift "
                       f"{'-' if drift is None else f'{drift:.0f}'} mm  eps "
                       f"{'-' if eps is None else f'{eps:.3f}'}", fontsize=6,

@@ -70,8 +70,7 @@ def _setup(r, prm):
     from dexgrasp.sim.pybullet_hand import set_base_pose
     set_base_pose(r.hand, T)
     if r.arm is not None:
-        r._base0 = T
-        r._wrist(T)
+        r.set_wrist(T)
     R = prm["handle_diameter_mm"] / 2000.0
     half_t = kin.spec.finger.thickness / 2
     y_mid = 0.0

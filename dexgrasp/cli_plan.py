@@ -1,0 +1,143 @@
+"""``dexgrasp plan``: plan grasps in simulation (tune a posture file; adapt a grasp type to a
+new object). See :mod:`dexgrasp.grasping.plan`."""
+
+from __future__ import annotations
+
+import json
+
+import click
+
+__all__ = ["plan_group"]
+
+_PROTOCOLS = click.Choice(["dexgrasp", "dexgraspbench", "dexgraspnet2", "hard"])
+
+
+@click.group("plan")
+def plan_group():
+    """Plan grasps in simulation: tune postures, adapt grasp types to objects."""
+
+
+@plan_group.command("tune")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--protocol", default="dexgrasp", show_default=True, type=_PROTOCOLS,
+              help="Validation protocol the search optimises and the result is judged by.")
+@click.option("--budget", default=16, show_default=True, type=click.IntRange(1, 500),
+              help="Screening rollouts per posture (then one full-protocol check).")
+@click.option("--seed", default=0, show_default=True, type=int,
+              help="Seed of the random part of the search.")
+@click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 64))
+@click.option("--write", is_flag=True,
+              help="Write the best candidate back into each file (only if it improves it).")
+@click.option("--log", "log_path", type=click.Path(dir_okay=False), default=None,
+              help="Write every screened candidate of every posture here (JSON lines).")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_tune(files, protocol, budget, seed, workers, write, log_path, as_json):
+    """Search squeeze, finger spread and palm offset of POSTURE_FILE... until it passes.
+
+    Exit 0 when every posture passes the full protocol after tuning, 1 otherwise."""
+    from dexgrasp.grasping.plan import save_log, tune_many
+    from dexgrasp.library.posture import load_posture
+    for f in files:
+        load_posture(f)  # every file valid before any rollout
+    log = None if as_json else (lambda m: click.echo(m, err=True))
+    results = tune_many(list(files), protocol=protocol, budget=budget, seed=seed,
+                        write=write, workers=workers, log=log)
+    if log_path:
+        save_log(results, log_path)
+    if as_json:
+        click.echo(json.dumps([{"file": r.file, "passed": r.passed, "best": r.best.label(),
+                                "written": r.written, "screened": len(r.trials) - 1,
+                                "reasons": r.result["reasons"],
+                                "drift_mm": r.result["drift_mm"],
+                                "epsilon": r.result["epsilon"]} for r in results],
+                              indent=2, default=str))
+    else:
+        for r in results:
+            click.echo(f"{'PASS' if r.passed else 'FAIL'}  {r.file}  {r.best.label()}"
+                       f"{'  (written)' if r.written else ''}")
+            for why in r.result["reasons"]:
+                click.echo(f"      {why}")
+    if not all(r.passed for r in results):
+        raise click.exceptions.Exit(1)
+
+
+@plan_group.command("adapt")
+@click.argument("obj", metavar="OBJECT")
+@click.option("--type", "feix_type", required=True,
+              help="Feix grasp type: id 1..33 or name (its posture in --library is the template).")
+@click.option("--library", type=click.Path(file_okay=False), default=None,
+              help="Template folder (default grasp_library/feix).")
+@click.option("--out-dir", type=click.Path(file_okay=False), default="grasp_library/daily",
+              show_default=True, help="Where NN_name__OBJECT.yaml is written.")
+@click.option("--tune/--no-tune", default=True, show_default=True,
+              help="Tune the adapted posture in simulation (dexgrasp plan tune).")
+@click.option("--budget", default=10, show_default=True, type=click.IntRange(1, 500))
+@click.option("--seed", default=0, show_default=True, type=int)
+def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed):
+    """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning)."""
+    from dexgrasp.grasping.adapt import write_adapted
+    from dexgrasp.library.posture import find_posture, load_posture
+    from dexgrasp.objects.catalog import load_catalog
+    if obj not in load_catalog():
+        from dexgrasp.errors import UnknownNameError
+        raise UnknownNameError("object", obj, list(load_catalog()))
+    tpl = find_posture(int(feix_type) if str(feix_type).isdigit() else feix_type, library)
+    path = write_adapted(tpl.path, obj, out_dir)
+    load_posture(path)
+    click.echo(f"wrote {path}")
+    if tune:
+        from dexgrasp.grasping.plan import tune_posture
+        r = tune_posture(path, budget=budget, seed=seed, write=True)
+        click.echo(f"{'PASS' if r.passed else 'FAIL'}  {path}  {r.best.label()}")
+        for why in r.result["reasons"]:
+            click.echo(f"      {why}")
+        if not r.passed:
+            raise click.exceptions.Exit(1)
+
+
+@plan_group.command("daily")
+@click.option("--out-dir", type=click.Path(file_okay=False), default="grasp_library/daily",
+              show_default=True)
+@click.option("--library", type=click.Path(file_okay=False), default=None,
+              help="Template folder (default grasp_library/feix).")
+@click.option("--only", multiple=True, help="Only these objects (repeatable).")
+@click.option("--tune/--no-tune", default=True, show_default=True)
+@click.option("--budget", default=8, show_default=True, type=click.IntRange(1, 500))
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 64))
+@click.option("--prefer-passing", "feix_run", type=click.Path(file_okay=False, exists=True),
+              default=None, help="A feix_taxonomy run directory: give each object the first "
+                                 "of its listed types whose library posture passed there.")
+@click.option("--log", "log_path", type=click.Path(dir_okay=False), default=None)
+def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, log_path):
+    """Build the daily-object library: every daily object of objects/catalog.yaml with the
+    first Feix type its entry lists (or, with --prefer-passing, the first that passed),
+    adapted from the grasp library and tuned."""
+    from pathlib import Path
+
+    from dexgrasp.grasping.adapt import daily_assignments, write_adapted
+    from dexgrasp.grasping.plan import save_log, tune_many
+    from dexgrasp.library.posture import find_posture
+    ids = None
+    if feix_run:
+        from dexgrasp.experiments.runner import read_trials
+        ids = {int(r["trial_id"][:2]) for r in read_trials(Path(feix_run) / "trials.jsonl")
+               if r.get("passed") and r["trial_id"][:2].isdigit()}
+        click.echo(f"types that passed in {feix_run}: {sorted(ids)}", err=True)
+    pairs = [(o, i) for o, i in daily_assignments(ids) if not only or o in only]
+    paths = []
+    for o, i in pairs:
+        for old in Path(out_dir).glob(f"*__{o}.yaml"):   # the object's earlier posture
+            old.unlink()
+        paths.append(write_adapted(find_posture(i, library).path, o, out_dir))
+        click.echo(f"wrote {paths[-1]}", err=True)
+    if not tune:
+        return
+    results = tune_many([str(p) for p in paths], budget=budget, seed=seed, write=True,
+                        workers=workers, log=lambda m: click.echo(m, err=True))
+    if log_path:
+        save_log(results, log_path)
+    n = sum(r.passed for r in results)
+    for r in results:
+        click.echo(f"{'PASS' if r.passed else 'FAIL'}  {Path(r.file).name}  {r.best.label()}")
+    click.echo(f"{n}/{len(results)} pass after tuning")

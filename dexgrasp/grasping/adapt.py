@@ -1,0 +1,204 @@
+"""Adapt a grasp type's library posture to another object (kinematic, python-fcl).
+
+``adapt_posture(template, object)`` keeps what makes the grasp its type and recomputes what
+depends on the object's size:
+
+1. **Palm pose.** The palm keeps the template's orientation relative to the object frame (both
+   objects' frames: bounding-box centre, z the symmetry or long axis, objects/README.md) and its
+   position across the palm normal; along the palm normal ``n`` (+x of the palm) it moves so
+   that the object's near face keeps the template's gap: ``p = p_t - n (h(-n) - h_t(-n))`` with
+   ``h(d) = max_v v.d`` the support function of the collision mesh. If the hand at the pregrasp
+   shape then overlaps the object, the palm backs off along ``-n`` in 1 mm steps.
+2. **Closing (auto-grasp).** Each digit named in ``expected_contacts`` closes along its
+   template path ``a(s) = a_pre + s (a_grasp - a_pre)`` (extrapolated past the template up to
+   ``s_max``, within the actuator limits) until one of its links comes within ``touch_mm`` of
+   the object (python-fcl signed distance against the object's convex parts); that ``s`` is the
+   digit's grasp target. A digit that never touches stops at ``s_max``. Digits the template
+   does not name keep its values.
+3. **Squeeze.** ``squeeze_deg`` past the grasp target along each digit's closing direction.
+
+The result is a raw posture mapping (file units: mm, degrees) that validates like any library
+file; :func:`dexgrasp.grasping.plan.tune_posture` then tunes it in simulation.
+"""
+
+from __future__ import annotations
+
+import copy
+from functools import lru_cache
+
+import fcl
+import numpy as np
+import yaml
+
+from dexgrasp.hand.names import ACTUATOR_NAMES
+
+__all__ = ["adapt_posture", "support", "daily_file_name"]
+
+_DIGIT_ACTS = {"thumb": ("thumb_cmc", "thumb_mcp", "thumb_ip"),
+               **{f: (f"{f}_mcp", f"{f}_pip") for f in ("index", "middle", "ring", "little")}}
+
+
+def support(mesh, d) -> float:
+    """Support function ``max_v v . d`` of a mesh's vertices [m] along unit ``d``."""
+    return float(np.max(np.asarray(mesh.vertices) @ np.asarray(d, float)))
+
+
+def daily_file_name(feix_stem: str, obj: str) -> str:
+    """``NN_snake_name__object.yaml``: the grasp type's stem, two underscores, the object."""
+    return f"{feix_stem}__{obj}.yaml"
+
+
+@lru_cache(maxsize=64)
+def _parts(name: str):
+    import trimesh
+
+    from dexgrasp.objects.catalog import object_urdf
+    folder = object_urdf(name).parent
+    meshes = [trimesh.load(f, force="mesh") for f in sorted(folder.glob("collision*.obj"))]
+    from dexgrasp.collision.self_collision import fcl_geometry
+    return meshes, [fcl.CollisionObject(fcl_geometry(m), fcl.Transform()) for m in meshes]
+
+
+def _link_distance(hc, link: str, T_obj_link, parts) -> float:
+    """Signed distance [m] of ``link`` posed in the object frame to the object's ``parts``
+    (FCL objects at the identity)."""
+    lo = hc._place(link, T_obj_link)
+    best = np.inf
+    for obj in parts:
+        req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
+        res = fcl.CollisionResult()
+        if fcl.collide(lo, obj, req, res):
+            return -max((c.penetration_depth for c in res.contacts), default=0.0)
+        dres = fcl.DistanceResult()
+        best = min(best, float(fcl.distance(lo, obj, fcl.DistanceRequest(), dres)))
+    return best
+
+
+def _effective(keyframes) -> list[dict]:
+    cur = {n: 0.0 for n in ACTUATOR_NAMES}
+    out = []
+    for kf in keyframes:
+        cur = cur | {k: float(v) for k, v in kf["actuators_deg"].items()}
+        out.append(dict(cur))
+    return out
+
+
+def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: float = 1.8,
+                  squeeze_deg: float = 12.0, kin=None) -> dict:
+    """The template posture file's grasp type on object ``obj`` (module docstring)."""
+    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.kinematics import HandKinematics
+    from dexgrasp.kinematics.chain import transform
+    from dexgrasp.library.posture import actuator_limits_deg, load_posture
+    template = load_posture(template_path)
+    data = yaml.safe_load(open(template_path))
+    kin = kin or HandKinematics.default()
+    hc = HandCollision(kin.spec)
+    lim = actuator_limits_deg()
+    m_t, _ = _parts(template.object)
+    m_n, objs = _parts(obj)
+
+    T = np.array(template.hand_pose_T_object_palm)
+    n = T[:3, 0]
+    h_t = max(support(m, -n) for m in m_t)
+    h_n = max(support(m, -n) for m in m_n)
+    T[:3, 3] = T[:3, 3] - n * (h_n - h_t)
+
+    stages = [k["stage"] for k in data["keyframes"]]
+    eff = _effective(data["keyframes"])
+    gi = len(stages) - 1 - stages[::-1].index("grasp")
+    a_pre, a_g = eff[0], eff[gi]
+    links = list(hc.links)
+
+    def poses(a_deg: dict, T_palm) -> dict:
+        a = np.radians([a_deg[k] for k in ACTUATOR_NAMES])
+        fk = kin.forward_actuators(a)
+        return {ln: T_palm @ fk[ln] for ln in links}
+
+    def clearance(a_deg, T_palm, only=None) -> float:
+        P = poses(a_deg, T_palm)
+        return min(_link_distance(hc, ln, P[ln], objs) for ln in (only or links))
+
+    backed = 0.0
+    while clearance(a_pre, T) < 0.5e-3 and backed < 60e-3:   # 3. clear at the pregrasp
+        T[:3, 3] -= n * 1e-3
+        backed += 1e-3
+
+    digits = [d for d in _DIGIT_ACTS if any(ln.split("_")[0] == d for g in
+                                            data["expected_contacts"] for ln in g["links"])]
+    grasp = dict(a_g)
+    closed = {}
+    for d in digits:
+        acts = _DIGIT_ACTS[d]
+        dlinks = [ln for ln in links if ln.startswith(d + "_")]
+        reached = s_max
+        for s in np.arange(0.0, s_max + 1e-9, 0.04):
+            trial = dict(grasp)
+            for k in acts:
+                trial[k] = float(np.clip(a_pre[k] + s * (a_g[k] - a_pre[k]), *lim[k]))
+            if clearance(trial, T, dlinks) <= touch_mm * 1e-3:
+                reached = s
+                break
+        for k in acts:
+            grasp[k] = round(float(np.clip(a_pre[k] + reached * (a_g[k] - a_pre[k]), *lim[k])), 2)
+        closed[d] = round(float(reached), 2)
+
+    out = copy.deepcopy(data)
+    out["object"] = obj
+    rpy = out["hand_pose"].get("rpy_deg", [0, 0, 0])
+    assert np.allclose(transform(T[:3, 3], np.radians(rpy))[:3, :3], T[:3, :3], atol=1e-9)
+    out["hand_pose"]["position_mm"] = [round(float(v) * 1e3, 2) for v in T[:3, 3]]
+    kfs = out["keyframes"]
+    kfs[gi]["actuators_deg"] = {k: grasp[k] for k in ACTUATOR_NAMES if k in
+                                {*kfs[gi]["actuators_deg"], *[a for d in digits
+                                                             for a in _DIGIT_ACTS[d]]}}
+    squeeze = {}
+    for d in digits:
+        for k in _DIGIT_ACTS[d]:
+            sign = np.sign(a_g[k] - a_pre[k])
+            if sign:
+                squeeze[k] = round(float(np.clip(grasp[k] + sign * squeeze_deg, *lim[k])), 2)
+    si = len(stages) - 1 - stages[::-1].index("squeeze")
+    kfs[si]["actuators_deg"] = squeeze
+    back = f", backed off {backed * 1e3:.0f} mm to clear the pregrasp" if backed else ""
+    out["notes"] = (f"Feix #{template.feix.id} {template.feix.name} adapted from "
+                    f"{template.path.name} ({template.object}) to {obj} by `dexgrasp plan "
+                    f"adapt`: palm moved {round((h_n - h_t) * 1e3, 1)} mm along its normal"
+                    f"{back}"
+                    f"; auto-grasp closing fraction per digit {closed} (1 = the template's "
+                    f"grasp, {s_max:g} = never touched); squeeze {squeeze_deg:g} deg past "
+                    f"contact.")
+    return out
+
+
+def daily_assignments(feix_ids=None) -> list[tuple[str, int]]:
+    """``(object, Feix id)`` for every daily object of the catalog: the first grasp type its
+    catalog entry lists (``feix``; the type the object is most typically grasped with), or the
+    first of them in ``feix_ids`` when given (e.g. the types whose library posture passes)."""
+    from dexgrasp.objects.catalog import load_catalog
+    out = []
+    for name, spec in load_catalog().items():
+        if spec.category != "daily" or not spec.feix:
+            continue
+        pick = [i for i in spec.feix if feix_ids is None or i in feix_ids]
+        out.append((name, (pick or list(spec.feix))[0]))
+    return out
+
+
+def write_adapted(template_path, obj: str, out_dir, **kw):
+    """Adapt ``template_path`` to ``obj`` and write ``out_dir/NN_name__obj.yaml``; returns
+    the path. The file validates like any library file."""
+    from pathlib import Path
+
+    from dexgrasp.grasping.plan import dump_posture_text
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / daily_file_name(Path(template_path).stem, obj)
+    data = adapt_posture(template_path, obj, **kw)
+    head = ["# yaml-language-server: $schema=../schema/posture.schema.json",
+            f"# Feix #{data['feix']['id']} {data['feix']['name']} on {obj}: generated by "
+            f"`dexgrasp plan adapt` from",
+            f"# grasp_library/feix/{Path(template_path).name}. Frames and units: "
+            f"grasp_library/README.md."]
+    path.write_text(dump_posture_text(data, head))
+    return path

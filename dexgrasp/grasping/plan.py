@@ -1,0 +1,407 @@
+"""Grasp planning in simulation: tune a posture until it passes a validation protocol.
+
+``tune_posture(path)`` searches the few knobs a posture has that are a *command*, never physics:
+
+- ``squeeze_deg``: how far the squeeze keyframe drives past the grasp keyframe, along each
+  actuator's closing direction (the sign of squeeze - grasp in the file; for flexion actuators
+  of the digits in ``expected_contacts`` that the file leaves equal, flexion). A position-
+  controlled motor stalled on the object pushes in proportion to its tracking error until its
+  H-bridge saturates, so this is how hard the grasp squeezes;
+- ``abd_scale``: a factor on the four fingers' abduction targets in every keyframe (1, 0.5, 0),
+  since spread fingers can press on each other before they reach the object;
+- ``thumb_abd_deg``: a shift of ``thumb_abd`` in every keyframe (+-12 deg), which turns the
+  plane the thumb flexes in, so a thumb that lands on a finger instead of the object can clear
+  it;
+- ``centre`` (pad opposition, small objects): shift the palm so the object's origin sits at the
+  centroid of the fingertip pads of the expected digits at the grasp keyframe;
+- ``thumb_post`` (pad and side opposition): the thumb's squeeze target stays at its grasp
+  target, so only the fingers drive past contact and press the object onto the thumb, which
+  its worm drives hold like a post (two saturated motors pushing against each other leave the
+  object in an unstable balance when it is released);
+- ``offset_mm``: a shift of the palm in its own frame (+x palmar: towards an object in front of
+  the palm; +y radial; +z distal), applied to ``hand_pose``; the approach keeps its offset.
+
+Friction, gains, masses and the world are untouched: every candidate is judged by the same
+protocol (default ``dexgrasp``) as the final check. The search is deterministic for a seed:
+the file as it is; squeeze 12 and 25 deg; for pad grasps the centring, for pad and side grasps
+the thumb post; finger abduction x0.5 and x0; thumb_abd +-12 deg; squeeze 40 deg; a greedy
+pass over the palm offset (+-4 mm along palmar, distal, radial; a second step where one
+helps); then seeded random perturbations of the best so far; each step keeps the best
+candidate so far and the search stops at the first pass or when ``budget`` rollouts are spent.
+Candidates are screened with the protocol's ``fail_fast`` variant (the rollout stops at the
+first failed check); the winner is re-checked with the full protocol, and that result is what
+:class:`TuneResult` reports and the written file's notes cite. A file is written only when
+its best candidate scores above the file as it was.
+
+Scores (:func:`score`): a pass scores 1000 minus the worst drift [mm] and rotation [deg];
+otherwise each held disturbance direction scores 100; each contact group scores up to 30 for
+its links and digits pressing at the end of the squeeze (object still fixed) and up to 20 for
+touching after release; hand-hand contact force costs 0.5 per N (at most 60); penetration and
+self-collision cost 60 each, a rollout that ends early 200.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import tempfile
+import textwrap
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from dexgrasp.hand.names import ACTUATOR_NAMES
+
+__all__ = ["Candidate", "TuneResult", "tune_posture", "apply_candidate", "dump_posture_text",
+           "score"]
+
+_FLEX = {"thumb": ("thumb_cmc", "thumb_mcp", "thumb_ip")}
+for _f in ("index", "middle", "ring", "little"):
+    _FLEX[_f] = (f"{_f}_mcp", f"{_f}_pip")
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One setting of the tuned knobs: squeeze overdrive [deg], palm shift in the palm frame
+    [mm]. ``squeeze_deg=None`` keeps the file's own squeeze keyframe."""
+
+    squeeze_deg: float | None = None
+    offset_mm: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    abd_scale: float = 1.0
+    thumb_abd_deg: float = 0.0
+    centre: bool = False
+    thumb_post: bool = False
+
+    def label(self) -> str:
+        s = "file" if self.squeeze_deg is None else f"{self.squeeze_deg:g}"
+        return (f"squeeze {s} deg, offset {tuple(round(v, 1) for v in self.offset_mm)} mm, "
+                f"finger abduction x{self.abd_scale:g}, thumb_abd {self.thumb_abd_deg:+g} deg"
+                f"{', object centred between the tips' if self.centre else ''}"
+                f"{', thumb held at its grasp target' if self.thumb_post else ''}")
+
+
+@dataclass
+class TuneResult:
+    """The search's outcome: the best candidate, its full-protocol result, every trial."""
+
+    file: str
+    best: Candidate
+    passed: bool
+    result: dict
+    trials: list[dict] = field(default_factory=list)
+    written: str | None = None
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["best"] = asdict(self.best) | {"label": self.best.label()}
+        return d
+
+
+def _rpy_matrix(rpy_deg) -> np.ndarray:
+    from dexgrasp.kinematics.chain import transform
+    return transform(np.zeros(3), np.radians(rpy_deg))[:3, :3]
+
+
+def _effective(keyframes) -> list[dict]:
+    """Each keyframe's full actuator map [deg] (unnamed actuators keep earlier values)."""
+    cur = {n: 0.0 for n in ACTUATOR_NAMES}
+    out = []
+    for kf in keyframes:
+        cur = cur | {k: float(v) for k, v in kf["actuators_deg"].items()}
+        out.append(dict(cur))
+    return out
+
+
+def _closing_dirs(data) -> dict[str, float]:
+    """Per actuator, the sign in which the squeeze closes (see the module docstring)."""
+    eff = _effective(data["keyframes"])
+    stages = [k["stage"] for k in data["keyframes"]]
+    g = eff[len(stages) - 1 - stages[::-1].index("grasp")]
+    s = eff[len(stages) - 1 - stages[::-1].index("squeeze")]
+    digits = {ln.split("_")[0] for grp in data["expected_contacts"] for ln in grp["links"]}
+    out = {}
+    for n in ACTUATOR_NAMES:
+        d = s[n] - g[n]
+        if abs(d) > 1e-9:
+            out[n] = float(np.sign(d))
+        elif any(n in _FLEX.get(dg, ()) for dg in digits) and n != "thumb_cmc":
+            out[n] = 1.0
+    return out
+
+
+def apply_candidate(data: dict, cand: Candidate) -> dict:
+    """A copy of the raw posture mapping (file units) with ``cand`` applied."""
+    from dexgrasp.library.posture import actuator_limits_deg
+    out = copy.deepcopy(data)
+    offset = np.asarray(cand.offset_mm, float)
+    if cand.centre:
+        offset = offset + _centring_mm(out, cand)
+    if np.any(offset):
+        hp = out["hand_pose"]
+        R = _rpy_matrix(hp.get("rpy_deg", [0, 0, 0]))
+        hp["position_mm"] = [round(float(v), 2) for v in
+                             np.asarray(hp["position_mm"], float) + R @ offset]
+    if cand.abd_scale != 1.0:
+        for kf in out["keyframes"]:
+            for n in list(kf["actuators_deg"]):
+                if n.endswith("_abd") and n != "thumb_abd":
+                    kf["actuators_deg"][n] = round(cand.abd_scale * kf["actuators_deg"][n], 2)
+    if cand.thumb_abd_deg:
+        from dexgrasp.library.posture import actuator_limits_deg as _lim
+        lo, hi = _lim()["thumb_abd"]
+        eff = _effective(out["keyframes"])
+        for kf, e in zip(out["keyframes"], eff, strict=True):
+            kf["actuators_deg"]["thumb_abd"] = round(float(np.clip(
+                e["thumb_abd"] + cand.thumb_abd_deg, lo, hi)), 2)
+    if cand.squeeze_deg is not None:
+        lim = actuator_limits_deg()
+        dirs = _closing_dirs(data)
+        stages = [k["stage"] for k in out["keyframes"]]
+        gi = len(stages) - 1 - stages[::-1].index("grasp")
+        si = len(stages) - 1 - stages[::-1].index("squeeze")
+        g = _effective(out["keyframes"])[gi]
+        sq = {}
+        for n, sign in dirs.items():
+            v = g[n] + sign * (0.0 if cand.thumb_post and n.startswith("thumb_") else
+                               cand.squeeze_deg)
+            sq[n] = round(float(np.clip(v, lim[n][0], lim[n][1])), 2)
+        out["keyframes"][si]["actuators_deg"] = sq
+    return out
+
+
+def _met(group, forces) -> float:
+    """How far (0..1) contact ``forces`` {link: N} go towards meeting a contact group."""
+    hit = [ln for ln in group.links if forces.get(ln, 0.0) > 1e-3]
+    digits = {ln.split("_")[0] for ln in hit}
+    return 0.5 * min(1.0, len(hit) / group.min) + \
+        0.5 * min(1.0, len(digits) / getattr(group, "min_digits", 1))
+
+
+def _centring_mm(data, cand) -> np.ndarray:
+    """The palm shift [mm, palm frame] that puts the object's origin at the centroid of the
+    fingertip pads (``{digit}_tip``) of the digits in ``expected_contacts``, at the grasp
+    keyframe with ``cand``'s abduction and thumb changes (pinch-point placement)."""
+    from dexgrasp.kinematics import HandKinematics
+    from dexgrasp.kinematics.chain import transform
+    tmp = apply_candidate(data, replace(cand, centre=False, offset_mm=(0.0, 0.0, 0.0),
+                                        squeeze_deg=None))
+    stages = [k["stage"] for k in tmp["keyframes"]]
+    g = _effective(tmp["keyframes"])[len(stages) - 1 - stages[::-1].index("grasp")]
+    fk = _kin(HandKinematics).forward_actuators(np.radians([g[n] for n in ACTUATOR_NAMES]))
+    digits = sorted({ln.split("_")[0] for grp in data["expected_contacts"]
+                     for ln in grp["links"]} - {"palm"})
+    if not digits:
+        return np.zeros(3)
+    m = np.mean([fk[f"{d}_tip"][:3, 3] for d in digits], axis=0)
+    hp = data["hand_pose"]
+    T = transform(np.asarray(hp["position_mm"], float) * 1e-3, np.radians(hp.get("rpy_deg",
+                                                                              [0, 0, 0])))
+    c = np.linalg.inv(T)[:3, 3]          # the object's origin in the palm frame [m]
+    return (c - m) * 1e3
+
+
+_KIN: list = []
+
+
+def _kin(cls):
+    if not _KIN:
+        _KIN.append(cls.default())
+    return _KIN[0]
+
+
+def score(res, groups=()) -> float:
+    """The search objective of a :class:`~dexgrasp.grasping.check.PostureResult` whose
+    posture has contact ``groups`` (module docstring)."""
+    if res.passed:
+        return 1000.0 - (res.drift_mm or 0.0) - (res.rotation_deg or 0.0)
+    s = 100.0 * sum(bool(d["held"]) for d in res.per_direction.values())
+    for g in groups:   # pressing at the end of the squeeze (object still fixed) ...
+        s += 30.0 * _met(g, res.squeeze_contact_links)
+        s += 20.0 * _met(g, res.contact_links)   # ... and still touching after release
+    s -= min(60.0, 0.5 * (res.hand_self_contact_n or 0.0))
+    s -= 60.0 * any(r.startswith("penetration") for r in res.reasons)
+    s -= 60.0 * any(r.startswith("self-collision") for r in res.reasons)
+    s -= 200.0 * any(r.startswith(("rollout", "settle")) for r in res.reasons)
+    return s
+
+
+def _fmt(v) -> str:
+    return yaml.safe_dump(v, default_flow_style=True, width=10_000, sort_keys=False).strip() \
+        .removesuffix("...").strip()
+
+
+def dump_posture_text(data: dict, header: list[str] | None = None) -> str:
+    """Posture file text in the library's layout (flow-style keyframes, one per line)."""
+    lines = list(header or ["# yaml-language-server: $schema=../schema/posture.schema.json"])
+    fx = ", ".join(f"{k}: {json.dumps(v)}" if k in ("virtual_fingers", "vf3") else
+                   f"{k}: {_fmt(v)}" for k, v in data["feix"].items())
+    lines.append(f"feix: {{{fx}}}")
+    lines.append(f"object: {data['object']}")
+    hp = data["hand_pose"]
+    lines += ["hand_pose:            # the palm frame in the object frame",
+              f"  position_mm: {_fmt([round(float(v), 2) for v in hp['position_mm']])}",
+              f"  rpy_deg: {_fmt([round(float(v), 3) for v in hp.get('rpy_deg', [0, 0, 0])])}"]
+    if "approach" in data:
+        lines.append("approach:")
+        lines += [f"  {k}: {_fmt(v)}" for k, v in data["approach"].items()]
+    lines.append("keyframes:")
+    lines += [f"  - {_fmt(k)}" for k in data["keyframes"]]
+    lines.append("expected_contacts:")
+    lines += [f"  - {_fmt(g)}" for g in data["expected_contacts"]]
+    if data.get("notes"):
+        lines.append("notes: >-")
+        lines += ["  " + ln for ln in textwrap.wrap(" ".join(str(data["notes"]).split()), 92)]
+    return "\n".join(lines) + "\n"
+
+
+def _header(text: str) -> list[str]:
+    """The file's leading comment lines, with "not yet tuned" wording updated."""
+    out = []
+    for ln in text.splitlines():
+        if not ln.startswith("#"):
+            break
+        out.append(ln)
+    joined = "\n".join(out)
+    if "not yet\n# tuned in simulation" in joined:
+        joined = joined.replace("first-guess posture (kinematic contact search, not yet\n"
+                                "# tuned in simulation)", "kinematic first guess, tuned in "
+                                "simulation by\n# `dexgrasp plan tune`")
+    return joined.splitlines()
+
+
+class _Evaluator:
+    """Runs candidates of one posture file through a protocol; keeps every trial."""
+
+    def __init__(self, path: Path, protocol: str, kin=None):
+        from dexgrasp.grasping.protocol import get_protocol
+        from dexgrasp.kinematics import HandKinematics
+        self.path = Path(path)
+        self.text = self.path.read_text()
+        self.data = yaml.safe_load(self.text)
+        self.proto = get_protocol(protocol)
+        self.screen = replace(self.proto, fail_fast=True)
+        self.kin = kin or HandKinematics.default()
+        self.tmp = Path(tempfile.mkdtemp(prefix="dexgrasp-plan-"))
+        self.trials: list[dict] = []
+        self.seen: dict[Candidate, float] = {}
+
+    def run(self, cand: Candidate, *, full: bool = False):
+        from dexgrasp.grasping.check import check_posture
+        from dexgrasp.library.posture import load_posture
+        f = self.tmp / self.path.name
+        f.write_text(dump_posture_text(apply_candidate(self.data, cand)))
+        posture = load_posture(f)
+        res = check_posture(posture, self.proto if full else self.screen, kin=self.kin)
+        sc = score(res, posture.expected_contacts)
+        if not full:
+            self.seen[cand] = sc
+        self.trials.append({"candidate": cand.label(), "full_protocol": full,
+                            "score": round(sc, 2), "passed": res.passed,
+                            "reasons": res.reasons, "drift_mm": res.drift_mm,
+                            "epsilon": res.epsilon})
+        return res, sc
+
+
+def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: int = 0,
+                 write: bool = False, log=None, kin=None) -> TuneResult:
+    """Search ``path``'s squeeze and palm offset (module docstring); with ``write`` the best
+    candidate is written back to ``path`` (only when it beats the file as it is)."""
+    ev = _Evaluator(path, protocol, kin)
+    rng = np.random.default_rng(seed)
+    best, best_s = Candidate(), -np.inf
+
+    def trial(c: Candidate) -> bool:
+        nonlocal best, best_s
+        if c in ev.seen or len(ev.seen) >= budget:
+            return False
+        res, sc = ev.run(c)
+        if log:
+            log(f"{Path(path).stem}: {c.label()}: score {sc:.0f}"
+                f"{' PASS' if res.passed else ''}")
+        if sc > best_s:
+            best, best_s = c, sc
+        return res.passed
+
+    done = trial(Candidate())
+    pinch = ev.data["feix"]["opposition"] == "pad" and \
+        np.linalg.norm(_centring_mm(ev.data, Candidate())) < 15.0
+    for sq in (12.0, 25.0):
+        done = done or trial(Candidate(sq))
+    if pinch:   # small objects between the pads: put the object where the pads meet
+        done = done or trial(replace(best, centre=True))
+    if ev.data["feix"]["opposition"] != "palm":   # the worm-driven thumb as a fixed post
+        done = done or trial(replace(best, thumb_post=True,
+                                     squeeze_deg=max(best.squeeze_deg or 0.0, 20.0)))
+    for k in (0.5, 0.0):
+        done = done or trial(Candidate(best.squeeze_deg, best.offset_mm, k))
+    for k in (12.0, -12.0):
+        done = done or trial(replace(best, thumb_abd_deg=k))
+    done = done or trial(replace(best, squeeze_deg=40.0))
+    for axis in (0, 2, 1):           # palmar first, then distal, then radial
+        for step in (4.0, -4.0):
+            before = best
+            off = list(best.offset_mm)
+            off[axis] += step
+            done = done or trial(replace(best, offset_mm=tuple(off)))
+            if best is not before:   # it helped: one more step the same way
+                off[axis] += step
+                done = done or trial(replace(best, offset_mm=tuple(off)))
+                break
+    while not done and len(ev.seen) < budget:
+        s0 = best.squeeze_deg if best.squeeze_deg is not None else 12.0
+        s = float(np.clip(round(s0 + rng.normal(0, 8)), 0, 60))
+        off = tuple(round(float(v), 1) for v in np.asarray(best.offset_mm) +
+                    rng.normal(0, [3.0, 4.0, 6.0]))
+        done = trial(replace(best, squeeze_deg=s, offset_mm=off))
+    res, _ = ev.run(best, full=True)
+    out = TuneResult(str(path), best, res.passed, {k: v for k, v in res.to_dict().items()},
+                     ev.trials)
+    base = next((t for t in ev.trials if t["candidate"] == Candidate().label()), None)
+    improved = best != Candidate() and (base is None or best_s > base["score"])
+    if write and improved:
+        data = apply_candidate(ev.data, best)
+        note = (f" Tuned by `dexgrasp plan tune` (protocol {protocol}, seed {seed}, "
+                f"{len(ev.seen)} screened rollouts): {best.label()}; full-protocol result "
+                f"{'PASS' if res.passed else 'FAIL'}"
+                f"{'' if res.passed else ': ' + '; '.join(res.reasons)[:300]}.")
+        base_notes = str(data.get("notes", "")).split(" Tuned by `dexgrasp plan tune`")[0]
+        data["notes"] = base_notes + note
+        Path(path).write_text(dump_posture_text(data, _header(ev.text)))
+        out.written = str(path)
+    return out
+
+
+def tune_many(paths, *, protocol="dexgrasp", budget=16, seed=0, write=False, workers=1,
+              log=None) -> list[TuneResult]:
+    """:func:`tune_posture` over ``paths``, ``workers`` processes (results in input order)."""
+    if workers <= 1 or len(paths) <= 1:
+        return [tune_posture(p, protocol=protocol, budget=budget, seed=seed, write=write,
+                             log=log) for p in paths]
+    from concurrent.futures import ProcessPoolExecutor
+    with ProcessPoolExecutor(max_workers=workers) as ex:
+        futs = [ex.submit(tune_posture, p, protocol=protocol, budget=budget, seed=seed,
+                          write=write, log=_stderr if log else None) for p in paths]
+        out = []
+        for p, f in zip(paths, futs, strict=True):
+            r = f.result()
+            if log:
+                log(f"{Path(p).stem}: best {r.best.label()}: "
+                    f"{'PASS' if r.passed else 'FAIL ' + '; '.join(r.result['reasons'])[:160]}")
+            out.append(r)
+        return out
+
+
+def _stderr(msg: str) -> None:
+    import sys
+    print(msg, file=sys.stderr, flush=True)
+
+
+def save_log(results, path) -> Path:
+    """Every trial of every tuned posture as JSON lines."""
+    path = Path(path)
+    with path.open("w") as fh:
+        for r in results:
+            fh.write(json.dumps(r.to_dict(), default=str) + "\n")
+    return path

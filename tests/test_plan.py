@@ -1,0 +1,153 @@
+"""Grasp planning: posture edits of `dexgrasp plan tune`, adaptation to new objects, the daily
+library's naming and contact rules (kinematic; no physics rollout here)."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+import yaml
+
+from dexgrasp.grasping.adapt import adapt_posture, daily_assignments, support, write_adapted
+from dexgrasp.grasping.plan import Candidate, apply_candidate, dump_posture_text, score
+from dexgrasp.hand.names import ACTUATOR_NAMES
+from dexgrasp.kinematics.chain import transform
+from dexgrasp.library.posture import (
+    ContactGroup,
+    actuator_limits_deg,
+    library_dir,
+    load_posture,
+    validate_file,
+)
+
+LIB = library_dir()
+FILES = sorted(LIB.glob("*.yaml"))
+LARGE = LIB / "01_large_diameter.yaml"
+
+
+def _write(tmp_path, data, name):
+    path = tmp_path / name
+    path.write_text(dump_posture_text(data))
+    return path
+
+
+@pytest.mark.parametrize("path", FILES[::4], ids=lambda p: p.stem)
+def test_dump_round_trips_every_field(tmp_path, path):
+    data = yaml.safe_load(path.read_text())
+    again = yaml.safe_load(dump_posture_text(data))
+    data["notes"] = " ".join(str(data.get("notes", "")).split())
+    assert again == data
+    assert validate_file(_write(tmp_path, data, path.name)) == []
+
+
+def test_offset_moves_the_palm_in_its_own_frame(tmp_path):
+    data = yaml.safe_load(LARGE.read_text())
+    d = np.array([3.0, -5.0, 7.0])
+    moved = load_posture(_write(tmp_path, apply_candidate(data, Candidate(offset_mm=tuple(d))),
+                                LARGE.name))
+    T0 = load_posture(LARGE).hand_pose_T_object_palm
+    want = T0 @ transform(d * 1e-3)
+    np.testing.assert_allclose(moved.hand_pose_T_object_palm, want, atol=2e-5)  # 0.01 mm
+
+
+@pytest.mark.parametrize("sq", [0.0, 12.0, 40.0])
+def test_squeeze_overdrive_follows_the_closing_directions_within_limits(tmp_path, sq):
+    data = yaml.safe_load(LARGE.read_text())
+    post0 = load_posture(LARGE)
+    post = load_posture(_write(tmp_path, apply_candidate(data, Candidate(sq)), LARGE.name))
+    g = np.degrees(post.keyframe("grasp").actuators)
+    s = np.degrees(post.keyframe("squeeze").actuators)
+    sign = np.sign(np.degrees(post0.keyframe("squeeze").actuators - post0.keyframe(
+        "grasp").actuators))
+    lim = actuator_limits_deg()
+    for i, n in enumerate(ACTUATOR_NAMES):
+        if sign[i]:
+            want = np.clip(g[i] + sign[i] * sq, *lim[n])
+            assert s[i] == pytest.approx(want, abs=0.01), n
+    assert np.all(s >= [lim[n][0] - 1e-6 for n in ACTUATOR_NAMES])
+    assert np.all(s <= [lim[n][1] + 1e-6 for n in ACTUATOR_NAMES])
+
+
+def test_abduction_scale_and_thumb_shift(tmp_path):
+    path = LIB / "14_tripod.yaml"
+    data = yaml.safe_load(path.read_text())
+    post0 = load_posture(path)
+    post = load_posture(_write(tmp_path, apply_candidate(data, Candidate(
+        abd_scale=0.0, thumb_abd_deg=10.0)), path.name))
+    i_abd = [ACTUATOR_NAMES.index(f"{f}_abd") for f in ("index", "middle", "ring", "little")]
+    t = ACTUATOR_NAMES.index("thumb_abd")
+    for k0, k in zip(post0.keyframes, post.keyframes, strict=True):
+        assert np.all(k.actuators[i_abd] == 0.0)
+        assert np.degrees(k.actuators[t] - k0.actuators[t]) == pytest.approx(10.0, abs=0.01)
+
+
+def test_score_orders_outcomes():
+    from dexgrasp.grasping.check import PostureResult
+    groups = (ContactGroup(1, ("thumb_distal",), 1), ContactGroup(2, ("index_distal",), 1))
+    none = PostureResult("f", 1, "o", "dexgrasp", reasons=["VF1", "VF2"])
+    touch = PostureResult("f", 1, "o", "dexgrasp", reasons=["disturbance +x"],
+                          squeeze_contact_links={"thumb_distal": 2.0, "index_distal": 1.0},
+                          contact_links={"thumb_distal": 2.0, "index_distal": 1.0})
+    held = PostureResult("f", 1, "o", "dexgrasp", reasons=["disturbance -z"],
+                         contact_links=touch.contact_links,
+                         squeeze_contact_links=touch.squeeze_contact_links,
+                         per_direction={d: {"held": True} for d in ("+x", "-x", "+y")})
+    ok = PostureResult("f", 1, "o", "dexgrasp", passed=True, drift_mm=3.0, rotation_deg=2.0)
+    s = [score(r, groups) for r in (none, touch, held, ok)]
+    assert s == sorted(s) and len(set(s)) == 4
+
+
+def test_contact_group_needs_links_and_digits():
+    g = ContactGroup(2, ("index_distal", "index_middle", "middle_distal"), 2, 2)
+    assert g.unmet({"index_distal", "middle_distal"}) is None
+    why = g.unmet({"index_distal", "index_middle"})        # two links, one digit
+    assert why.startswith("VF2:") and "on 2 digit(s)" in why
+
+
+# ---- adaptation to other objects ---------------------------------------------------------------
+def test_support_function_of_a_sphere_is_its_radius():
+    from dexgrasp.grasping.adapt import _parts
+    meshes, _ = _parts("prim_sphere_40")
+    for d in np.eye(3):
+        h = max(support(m, d) for m in meshes)
+        assert h == pytest.approx(0.020, abs=0.5e-3)
+
+
+def test_adapting_to_the_template_object_keeps_the_pose():
+    post = load_posture(LARGE)
+    data = adapt_posture(LARGE, post.object)
+    np.testing.assert_allclose(np.array(data["hand_pose"]["position_mm"]) * 1e-3,
+                               post.hand_pose_T_object_palm[:3, 3], atol=1.5e-3)
+
+
+def test_adapting_to_a_thinner_cylinder_moves_the_palm_in(tmp_path):
+    post = load_posture(LARGE)
+    n = post.hand_pose_T_object_palm[:3, 0]             # palm normal in the object frame
+    data = adapt_posture(LARGE, "soda_can")             # 66 mm against the template's 75 mm
+    moved = np.array(data["hand_pose"]["position_mm"]) * 1e-3 - \
+        post.hand_pose_T_object_palm[:3, 3]
+    if "backed off" not in data["notes"]:
+        assert moved @ n == pytest.approx(0.0045, abs=0.6e-3)
+    path = write_adapted(LARGE, "soda_can", tmp_path)
+    assert path.name == "01_large_diameter__soda_can.yaml"
+    assert load_posture(path).object == "soda_can"
+
+
+def test_daily_file_name_must_name_its_object(tmp_path):
+    path = write_adapted(LIB / "10_power_disk.yaml", "jar_lid", tmp_path)
+    assert validate_file(path) == []
+    wrong = tmp_path / "10_power_disk__bottle_cap.yaml"
+    shutil.copy(path, wrong)
+    (e,) = validate_file(wrong)
+    assert e.field == "object" and "does not match the file name" in e.message
+
+
+def test_every_daily_object_gets_a_listed_type():
+    from dexgrasp.objects.catalog import load_catalog
+    cat = load_catalog()
+    pairs = daily_assignments()
+    assert len(pairs) >= 46
+    assert {o for o, _ in pairs} == {n for n, s in cat.items() if s.category == "daily"}
+    for o, i in pairs:
+        assert i == cat[o].feix[0]
