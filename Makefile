@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out/demo
 WORKERS ?= 2
 
-.PHONY: demo daily test test-all bench lint clean setup
+.PHONY: demo daily test test-all bench bench-grasp lint clean setup
 
 setup: $(STAMP)
 
@@ -48,6 +48,9 @@ test-all: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_kinematics.py
+
+bench-grasp: $(STAMP)
+	$(PY) benchmarks/bench_grasp.py --profile-files 4
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check dexgrasp tests benchmarks

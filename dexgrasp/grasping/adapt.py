@@ -74,19 +74,11 @@ def _link_distance(hc, link: str, T_obj_link, parts) -> float:
     return best
 
 
-def _effective(keyframes) -> list[dict]:
-    cur = {n: 0.0 for n in ACTUATOR_NAMES}
-    out = []
-    for kf in keyframes:
-        cur = cur | {k: float(v) for k, v in kf["actuators_deg"].items()}
-        out.append(dict(cur))
-    return out
-
-
 def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: float = 1.8,
                   squeeze_deg: float = 12.0, kin=None) -> dict:
     """The template posture file's grasp type on object ``obj`` (module docstring)."""
     from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.grasping.plan import _effective
     from dexgrasp.kinematics import HandKinematics
     from dexgrasp.kinematics.chain import transform
     from dexgrasp.library.posture import actuator_limits_deg, load_posture

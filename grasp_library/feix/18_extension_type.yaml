@@ -12,7 +12,7 @@ approach:
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -9.3, thumb_mcp: 45.0, thumb_ip: 25.0, index_mcp: 30.0, index_pip: 25.0, middle_mcp: 30.0, middle_pip: 25.0, ring_mcp: 30.0, ring_pip: 25.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 15.7, thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 25.0, index_pip: 20.0, middle_mcp: 25.0, middle_pip: 20.0, ring_mcp: 25.0, ring_pip: 20.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal], min: 3, min_digits: 3}
@@ -22,9 +22,6 @@ notes: >-
   Approach along the fingers (offset along -z), since a palm-normal approach would sweep the
   plate through the thumb. Kinematic search: links within 1 mm of the object at the grasp
   keyframe: index_distal, middle_distal, ring_distal, thumb_distal. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 9 screened rollouts): squeeze 25 deg, offset (4.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: VF2: 1 of
-  ['index_middle', 'index_distal', 'middle_middle', 'middle_distal', 'ring_middle',
-  'ring_distal'] touch the object (middle_distal; digits middle), need 3 link(s) on 3
-  digit(s); disturbance +x: object prim_plate flung away; disturbance -x: object prim_plate
-  flung away; disturbance +y: object.
+  tune` (protocol dexgrasp, seed 1, 4 screened rollouts): squeeze 20 deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, thumb held at its grasp target; full-
+  protocol result PASS.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -5.0, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -2.5, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_mcp: 7.3, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 10.1, middle_pip: 45.1, thumb_abd: 32.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 47.3, thumb_ip: 40.0, index_mcp: 50.1, index_pip: 89.02, middle_mcp: 50.1, middle_pip: 85.1}}
 expected_contacts:
@@ -22,8 +22,5 @@ notes: >-
   found no collision-free variant with the pen held more laterally); to be differentiated when
   tuned in simulation. Kinematic search: links within 1 mm of the object at the grasp
   keyframe: index_distal, middle_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol
-  dexgrasp, seed 0, 9 screened rollouts): squeeze 40 deg, offset (0.0, 0.0, 0.0) mm, finger
-  abduction x0.5, thumb_abd +12 deg; full-protocol result FAIL: disturbance +x: drift 0.6 mm,
-  rot 36.9 deg; disturbance -x: drift 1.8 mm, rot 36.4 deg; disturbance +y: drift 1.6 mm, rot
-  41.3 deg; disturbance -y: drift 0.9 mm, rot 36.6 deg; disturbance +z: drift 4.2 mm, rot 22.8
-  deg.
+  dexgrasp, seed 1, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger
+  abduction x0.5, thumb_abd +0 deg; full-protocol result PASS.

@@ -10,9 +10,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 4, thumb_mcp: 6, index_abd: -20, index_mcp: 8, index_pip: 30, middle_abd: -30, middle_mcp: 4, middle_pip: 24, ring_abd: 10, ring_mcp: 16, ring_pip: 30, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 4.8, thumb_mcp: 7.2, index_mcp: 17.9, index_pip: 67.2, middle_mcp: 10.6, middle_pip: 63.9, ring_mcp: 120, ring_pip: 89}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.8, thumb_mcp: 32.2, thumb_ip: 25.0, index_mcp: 42.9, index_pip: 89.02, middle_mcp: 35.6, middle_pip: 88.9, ring_mcp: 120.0, ring_pip: 89.02}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 42.0, thumb_cmc: 4, thumb_mcp: 6, index_abd: -20, index_mcp: 8, index_pip: 30, middle_abd: -30, middle_mcp: 4, middle_pip: 24, ring_abd: 10, ring_mcp: 16, ring_pip: 30, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 4.8, thumb_mcp: 7.2, index_mcp: 17.9, index_pip: 67.2, middle_mcp: 10.6, middle_pip: 63.9, ring_mcp: 120, ring_pip: 89, thumb_abd: 42.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.8, thumb_mcp: 32.2, thumb_ip: 25.0, index_mcp: 42.9, index_pip: 89.02, middle_mcp: 35.6, middle_pip: 88.9, ring_mcp: 120.0, ring_pip: 89.02, thumb_abd: 42.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal], min: 3, min_digits: 3}
@@ -20,9 +20,8 @@ notes: >-
   Quadpod: a 20 mm sphere between the thumb tip and the index, middle and ring fingertips;
   little curled away. Kinematic search: links within 1 mm of the object at the grasp keyframe:
   index_distal, middle_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 0, 9 screened rollouts): squeeze 25 deg, offset (0.0, 0.0, 0.0) mm, finger abduction
-  x1, thumb_abd +0 deg, object centred between the tips; full-protocol result FAIL: VF1: 0 of
-  ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0
-  of ['index_distal', 'middle_distal', 'ring_distal'] touch the object (none; digits none),
-  need 3 link(s) on 3 digit(s); disturbance +x: object prim_sphere_20 flung away; disturbance
-  -x: object prim_.
+  seed 1, 9 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +12 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the
+  object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
+  'middle_distal', 'ring_distal'] touch the object (none; digits none), need 3 link(s) on 3
+  digit(s); disturbance +x: object prim_sphere_20 flung away; disturbance -x: object prim_.

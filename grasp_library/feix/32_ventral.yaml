@@ -12,7 +12,7 @@ approach:
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 30.5, index_pip: 48.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 40.0, thumb_ip: 40.0, index_mcp: 70.5, index_pip: 88.7}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 55.5, index_pip: 73.7}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
@@ -20,8 +20,7 @@ notes: >-
   Ventral: a 12 mm stick pressed by the adducted thumb against the radial side of the index,
   running along the finger; the other fingers curled away. Kinematic search: links within 1 mm
   of the object at the grasp keyframe: index_distal, thumb_distal. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 9 screened rollouts): squeeze 40 deg, offset (4.0, 0.0,
-  0.0) mm, finger abduction x0, thumb_abd +0 deg; full-protocol result FAIL: disturbance +x:
-  object prim_stick flung away; disturbance -x: drift 10.0 mm, rot 28.2 deg; disturbance +y:
-  drift 12.3 mm, rot 30.1 deg; disturbance -y: object prim_stick flung away; disturbance +z:
-  drift 18.3 mm, rot 19.9 deg; disturbance -z: drift 85.9 mm, rot 59.6 deg.
+  tune` (protocol dexgrasp, seed 1, 9 screened rollouts): squeeze 25 deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: disturbance +y:
+  drift 30.5 mm, rot 18.6 deg; disturbance +z: drift 46.3 mm, rot 29.4 deg; disturbance -z:
+  object prim_stick flung away.
