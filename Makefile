@@ -50,7 +50,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_kinematics.py
 
 bench-grasp: $(STAMP)
-	$(PY) benchmarks/bench_grasp.py --profile-files 4
+	$(PY) benchmarks/bench_grasp.py --physics-files 11 --profile-files 4
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check dexgrasp tests benchmarks

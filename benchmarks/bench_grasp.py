@@ -38,6 +38,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import pybullet as p
 import yaml
 
@@ -175,6 +176,8 @@ def main(argv=None) -> dict:
                     help="skip part 2 (stepSimulation share, cProfile)")
     ap.add_argument("--profile-files", type=int, default=None, metavar="K",
                     help="profile only the first K of the set (0: no profile; default: all)")
+    ap.add_argument("--physics-files", type=int, default=None, metavar="K",
+                    help="part 2 on K postures evenly spaced over the set (default: all)")
     ap.add_argument("--no-render", action="store_true",
                     help="part 1 without the pictures (--set params.render=false)")
     ap.add_argument("--json", action="store_true")
@@ -186,11 +189,16 @@ def main(argv=None) -> dict:
     if not args.skip_experiments:
         res["experiments"] = experiments_part(files, render)
     if not args.skip_physics:
-        k = len(files) if args.profile_files is None else args.profile_files
-        res["physics"] = physics_part(files, k)
+        pf = files
+        if args.physics_files and args.physics_files < len(files):
+            idx = np.linspace(0, len(files) - 1, args.physics_files).round().astype(int)
+            pf = [files[i] for i in sorted(set(idx))]
+        k = len(pf) if args.profile_files is None else args.profile_files
+        res["physics"] = physics_part(pf, k)
     if "experiments" in res and "physics" in res:
-        res["in_process_matches_runner"] = (res["physics"]["per_trial_passed"]
-                                            == res["experiments"]["workers1"]["per_trial_passed"])
+        ph, w1 = res["physics"]["per_trial_passed"], res["experiments"]["workers1"]
+        res["in_process_matches_runner"] = all(w1["per_trial_passed"].get(k) == v
+                                               for k, v in ph.items())
     if args.json:
         print(json.dumps(res, indent=2))
         return res

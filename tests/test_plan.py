@@ -151,3 +151,43 @@ def test_every_daily_object_gets_a_listed_type():
     assert {o for o, _ in pairs} == {n for n, s in cat.items() if s.category == "daily"}
     for o, i in pairs:
         assert i == cat[o].feix[0]
+
+
+DAILY = sorted((LIB.parent / "daily").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", DAILY, ids=lambda p: p.stem)
+def test_every_daily_file_validates(path):
+    assert validate_file(path) == []
+
+
+def test_daily_library_covers_the_daily_objects():
+    from dexgrasp.objects.catalog import load_catalog
+    daily = {n for n, s in load_catalog().items() if s.category == "daily"}
+    assert {p.stem.split("__")[1] for p in DAILY} == daily
+
+
+def test_cli_adapt_writes_a_valid_file_and_rejects_unknown_objects(tmp_path, capsys):
+    from dexgrasp.cli import main
+    assert main(["plan", "adapt", "soda_can", "--type", "1", "--out-dir", str(tmp_path),
+                 "--no-tune"]) == 0
+    assert validate_file(tmp_path / "01_large_diameter__soda_can.yaml") == []
+    assert main(["plan", "adapt", "soda_cann", "--type", "1", "--out-dir", str(tmp_path),
+                 "--no-tune"]) == 2
+    assert "soda_can" in capsys.readouterr().err
+
+
+def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
+    """A posture that passes as it is ends the search at its first rollout and is not
+    rewritten (one full-protocol rollout, ~20 s)."""
+    import json
+
+    from dexgrasp.cli import main
+    src = LIB / "09_palmar_pinch.yaml"
+    path = tmp_path / src.name
+    shutil.copy(src, path)
+    capsys.readouterr()
+    assert main(["plan", "tune", str(path), "--budget", "3", "--write", "--json"]) == 0
+    (row,) = json.loads(capsys.readouterr().out)
+    assert row["passed"] and row["screened"] == 1 and row["written"] is None
+    assert path.read_text() == src.read_text()

@@ -294,6 +294,7 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True) -> None:
             if proto.fail_fast:
                 break
     res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
+    r.restore(base)   # leave the rollout at the grasped state (what a picture should show)
 
 
 def _lift(r, body, squeeze, proto, res, powered=True) -> None:

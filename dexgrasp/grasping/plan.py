@@ -317,6 +317,8 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         if c in ev.seen or len(ev.seen) >= budget:
             return False
         res, sc = ev.run(c)
+        if res.passed:   # fail-fast changes nothing on a pass: this is the full result
+            ev.passed_result = res
         if log:
             log(f"{Path(path).stem}: {c.label()}: score {sc:.0f}"
                 f"{' PASS' if res.passed else ''}")
@@ -355,7 +357,9 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         off = tuple(round(float(v), 1) for v in np.asarray(best.offset_mm) +
                     rng.normal(0, [3.0, 4.0, 6.0]))
         done = trial(replace(best, squeeze_deg=s, offset_mm=off))
-    res, _ = ev.run(best, full=True)
+    res = getattr(ev, "passed_result", None)
+    if res is None:
+        res, _ = ev.run(best, full=True)
     out = TuneResult(str(path), best, res.passed, {k: v for k, v in res.to_dict().items()},
                      ev.trials)
     base = next((t for t in ev.trials if t["candidate"] == Candidate().label()), None)
