@@ -46,7 +46,8 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, as_json):
         save_log(results, log_path)
     if as_json:
         click.echo(json.dumps([{"file": r.file, "passed": r.passed, "best": r.best.label(),
-                                "written": r.written, "screened": sum(not t["full_protocol"] for t in r.trials),
+                                "written": r.written,
+                                "screened": sum(not t["full_protocol"] for t in r.trials),
                                 "reasons": r.result["reasons"],
                                 "drift_mm": r.result["drift_mm"],
                                 "epsilon": r.result["epsilon"]} for r in results],
