@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import copy
 from functools import lru_cache
+from pathlib import Path
 
 import fcl
 import numpy as np
@@ -50,12 +51,10 @@ def daily_file_name(feix_stem: str, obj: str) -> str:
 
 @lru_cache(maxsize=64)
 def _parts(name: str):
-    import trimesh
-
-    from dexgrasp.objects.catalog import object_urdf
-    folder = object_urdf(name).parent
-    meshes = [trimesh.load(f, force="mesh") for f in sorted(folder.glob("collision*.obj"))]
+    """The object's convex collision parts and one FCL object each (at the identity)."""
     from dexgrasp.collision.self_collision import fcl_geometry
+    from dexgrasp.grasping.check import object_collision_parts
+    meshes = object_collision_parts(name)
     return meshes, [fcl.CollisionObject(fcl_geometry(m), fcl.Transform()) for m in meshes]
 
 
@@ -78,12 +77,11 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
                   squeeze_deg: float = 12.0, kin=None) -> dict:
     """The template posture file's grasp type on object ``obj`` (module docstring)."""
     from dexgrasp.collision.self_collision import HandCollision
-    from dexgrasp.grasping.plan import _effective
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
     from dexgrasp.kinematics import HandKinematics
-    from dexgrasp.kinematics.chain import transform
     from dexgrasp.library.posture import actuator_limits_deg, load_posture
     template = load_posture(template_path)
-    data = yaml.safe_load(open(template_path))
+    data = yaml.safe_load(Path(template_path).read_text())
     kin = kin or HandKinematics.default()
     hc = HandCollision(kin.spec)
     lim = actuator_limits_deg()
@@ -96,9 +94,8 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     h_n = max(support(m, -n) for m in m_n)
     T[:3, 3] = T[:3, 3] - n * (h_n - h_t)
 
-    stages = [k["stage"] for k in data["keyframes"]]
-    eff = _effective(data["keyframes"])
-    gi = len(stages) - 1 - stages[::-1].index("grasp")
+    eff = effective_actuators(data["keyframes"])
+    gi = last_stage(data["keyframes"], "grasp")
     a_pre, a_g = eff[0], eff[gi]
     links = list(hc.links)
 
@@ -137,8 +134,6 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
 
     out = copy.deepcopy(data)
     out["object"] = obj
-    rpy = out["hand_pose"].get("rpy_deg", [0, 0, 0])
-    assert np.allclose(transform(T[:3, 3], np.radians(rpy))[:3, :3], T[:3, :3], atol=1e-9)
     out["hand_pose"]["position_mm"] = [round(float(v) * 1e3, 2) for v in T[:3, 3]]
     kfs = out["keyframes"]
     kfs[gi]["actuators_deg"] = {k: grasp[k] for k in ACTUATOR_NAMES if k in
@@ -150,7 +145,7 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
             sign = np.sign(a_g[k] - a_pre[k])
             if sign:
                 squeeze[k] = round(float(np.clip(grasp[k] + sign * squeeze_deg, *lim[k])), 2)
-    si = len(stages) - 1 - stages[::-1].index("squeeze")
+    si = last_stage(kfs, "squeeze")
     kfs[si]["actuators_deg"] = squeeze
     back = f", backed off {backed * 1e3:.0f} mm to clear the pregrasp" if backed else ""
     out["notes"] = (f"Feix #{template.feix.id} {template.feix.name} adapted from "
@@ -180,7 +175,6 @@ def daily_assignments(feix_ids=None) -> list[tuple[str, int]]:
 def write_adapted(template_path, obj: str, out_dir, **kw):
     """Adapt ``template_path`` to ``obj`` and write ``out_dir/NN_name__obj.yaml``; returns
     the path. The file validates like any library file."""
-    from pathlib import Path
 
     from dexgrasp.grasping.plan import dump_posture_text
     out_dir = Path(out_dir)

@@ -105,14 +105,21 @@ def _hand_collision(spec):
 
 
 @lru_cache(maxsize=128)
-def _object_mesh(name: str):
-    """The object's collision geometry (its convex parts joined) in the object frame [m]."""
+def object_collision_parts(name: str) -> tuple:
+    """The object's convex collision parts (trimesh, object frame [m]), as its URDF uses."""
     import trimesh
 
     from dexgrasp.objects.catalog import object_urdf
     folder = object_urdf(name).parent
-    parts = [trimesh.load(f, force="mesh") for f in sorted(folder.glob("collision*.obj"))]
-    return trimesh.util.concatenate(parts) if len(parts) > 1 else parts[0]
+    return tuple(trimesh.load(f, force="mesh") for f in sorted(folder.glob("collision*.obj")))
+
+
+@lru_cache(maxsize=128)
+def _object_mesh(name: str):
+    """The object's collision geometry (its convex parts joined) in the object frame [m]."""
+    import trimesh
+    parts = object_collision_parts(name)
+    return trimesh.util.concatenate(list(parts)) if len(parts) > 1 else parts[0]
 
 
 def _penetration_mm(r, obj_name, body) -> tuple[float, list]:
@@ -227,7 +234,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         if proto.check_contacts:
             touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
             for vf in posture.expected_contacts:
-                why = vf.unmet(touching) if hasattr(vf, "unmet") else None
+                why = vf.unmet(touching)
                 if why:
                     res.reasons.append(why)
         if proto.fail_fast and res.reasons:

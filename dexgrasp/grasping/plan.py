@@ -47,6 +47,7 @@ import json
 import tempfile
 import textwrap
 from dataclasses import asdict, dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -104,7 +105,7 @@ def _rpy_matrix(rpy_deg) -> np.ndarray:
     return transform(np.zeros(3), np.radians(rpy_deg))[:3, :3]
 
 
-def _effective(keyframes) -> list[dict]:
+def effective_actuators(keyframes) -> list[dict]:
     """Each keyframe's full actuator map [deg] (unnamed actuators keep earlier values)."""
     cur = {n: 0.0 for n in ACTUATOR_NAMES}
     out = []
@@ -114,12 +115,17 @@ def _effective(keyframes) -> list[dict]:
     return out
 
 
+def last_stage(keyframes, stage: str) -> int:
+    """Index of the last keyframe of ``stage`` in a raw keyframe list."""
+    stages = [k["stage"] for k in keyframes]
+    return len(stages) - 1 - stages[::-1].index(stage)
+
+
 def _closing_dirs(data) -> dict[str, float]:
     """Per actuator, the sign in which the squeeze closes (see the module docstring)."""
-    eff = _effective(data["keyframes"])
-    stages = [k["stage"] for k in data["keyframes"]]
-    g = eff[len(stages) - 1 - stages[::-1].index("grasp")]
-    s = eff[len(stages) - 1 - stages[::-1].index("squeeze")]
+    eff = effective_actuators(data["keyframes"])
+    g = eff[last_stage(data["keyframes"], "grasp")]
+    s = eff[last_stage(data["keyframes"], "squeeze")]
     digits = {ln.split("_")[0] for grp in data["expected_contacts"] for ln in grp["links"]}
     out = {}
     for n in ACTUATOR_NAMES:
@@ -151,17 +157,15 @@ def apply_candidate(data: dict, cand: Candidate) -> dict:
     if cand.thumb_abd_deg:
         from dexgrasp.library.posture import actuator_limits_deg as _lim
         lo, hi = _lim()["thumb_abd"]
-        eff = _effective(out["keyframes"])
+        eff = effective_actuators(out["keyframes"])
         for kf, e in zip(out["keyframes"], eff, strict=True):
             kf["actuators_deg"]["thumb_abd"] = round(float(np.clip(
                 e["thumb_abd"] + cand.thumb_abd_deg, lo, hi)), 2)
     if cand.squeeze_deg is not None:
         lim = actuator_limits_deg()
         dirs = _closing_dirs(data)
-        stages = [k["stage"] for k in out["keyframes"]]
-        gi = len(stages) - 1 - stages[::-1].index("grasp")
-        si = len(stages) - 1 - stages[::-1].index("squeeze")
-        g = _effective(out["keyframes"])[gi]
+        si = last_stage(out["keyframes"], "squeeze")
+        g = effective_actuators(out["keyframes"])[last_stage(out["keyframes"], "grasp")]
         sq = {}
         for n, sign in dirs.items():
             v = g[n] + sign * (0.0 if cand.thumb_post and n.startswith("thumb_") else
@@ -176,20 +180,18 @@ def _met(group, forces) -> float:
     hit = [ln for ln in group.links if forces.get(ln, 0.0) > 1e-3]
     digits = {ln.split("_")[0] for ln in hit}
     return 0.5 * min(1.0, len(hit) / group.min) + \
-        0.5 * min(1.0, len(digits) / getattr(group, "min_digits", 1))
+        0.5 * min(1.0, len(digits) / group.min_digits)
 
 
 def _centring_mm(data, cand) -> np.ndarray:
     """The palm shift [mm, palm frame] that puts the object's origin at the centroid of the
     fingertip pads (``{digit}_tip``) of the digits in ``expected_contacts``, at the grasp
     keyframe with ``cand``'s abduction and thumb changes (pinch-point placement)."""
-    from dexgrasp.kinematics import HandKinematics
     from dexgrasp.kinematics.chain import transform
     tmp = apply_candidate(data, replace(cand, centre=False, offset_mm=(0.0, 0.0, 0.0),
                                         squeeze_deg=None))
-    stages = [k["stage"] for k in tmp["keyframes"]]
-    g = _effective(tmp["keyframes"])[len(stages) - 1 - stages[::-1].index("grasp")]
-    fk = _kin(HandKinematics).forward_actuators(np.radians([g[n] for n in ACTUATOR_NAMES]))
+    g = effective_actuators(tmp["keyframes"])[last_stage(tmp["keyframes"], "grasp")]
+    fk = _default_kin().forward_actuators(np.radians([g[n] for n in ACTUATOR_NAMES]))
     digits = sorted({ln.split("_")[0] for grp in data["expected_contacts"]
                      for ln in grp["links"]} - {"palm"})
     if not digits:
@@ -202,13 +204,10 @@ def _centring_mm(data, cand) -> np.ndarray:
     return (c - m) * 1e3
 
 
-_KIN: list = []
-
-
-def _kin(cls):
-    if not _KIN:
-        _KIN.append(cls.default())
-    return _KIN[0]
+@lru_cache(maxsize=1)
+def _default_kin():
+    from dexgrasp.kinematics import HandKinematics
+    return HandKinematics.default()
 
 
 def score(res, groups=()) -> float:
@@ -286,6 +285,7 @@ class _Evaluator:
         self.tmp = Path(tempfile.mkdtemp(prefix="dexgrasp-plan-"))
         self.trials: list[dict] = []
         self.seen: dict[Candidate, float] = {}
+        self.passed_result = None   # a screened pass: fail-fast changed nothing, so it is final
 
     def run(self, cand: Candidate, *, full: bool = False):
         from dexgrasp.grasping.check import check_posture
@@ -317,7 +317,7 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         if c in ev.seen or len(ev.seen) >= budget:
             return False
         res, sc = ev.run(c)
-        if res.passed:   # fail-fast changes nothing on a pass: this is the full result
+        if res.passed:
             ev.passed_result = res
         if log:
             log(f"{Path(path).stem}: {c.label()}: score {sc:.0f}"
@@ -357,10 +357,10 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         off = tuple(round(float(v), 1) for v in np.asarray(best.offset_mm) +
                     rng.normal(0, [3.0, 4.0, 6.0]))
         done = trial(replace(best, squeeze_deg=s, offset_mm=off))
-    res = getattr(ev, "passed_result", None)
+    res = ev.passed_result
     if res is None:
         res, _ = ev.run(best, full=True)
-    out = TuneResult(str(path), best, res.passed, {k: v for k, v in res.to_dict().items()},
+    out = TuneResult(str(path), best, res.passed, res.to_dict(),
                      ev.trials)
     base = next((t for t in ev.trials if t["candidate"] == Candidate().label()), None)
     improved = best != Candidate() and (base is None or best_s > base["score"])
