@@ -193,6 +193,36 @@ def hand_kapandji(ctx, seed, tol_mm, as_json):
     click.echo(f"Kapandji score: {d['score']}/10 (tolerance {d['tolerance_mm']:g} mm)")
 
 
+@hand.command("opposition")
+@click.option("--gap-mm", "gaps", multiple=True, type=click.FloatRange(min=1.0, max=120.0),
+              help="Pinch width between the pads [mm]; repeat.  [default: 5, 20, 40]")
+@click.option("--mu", type=click.FloatRange(min=0.0, min_open=True), default=None,
+              help="Friction coefficient of the cones (default: the world configuration's).")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--starts", default=16, show_default=True, type=click.IntRange(min=1),
+              help="Seeded multi-starts per finger and gap.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.pass_context
+def hand_opposition(ctx, gaps, mu, seed, starts, as_json):
+    """Best pad-to-pad pinch of the thumb with each finger against the friction cone."""
+    from dexgrasp.analysis.opposition import DEFAULT_GAPS_MM, pinch_opposition
+    res = pinch_opposition(_kin(ctx), gaps_mm=gaps or DEFAULT_GAPS_MM, mu=mu, seed=seed,
+                           n_starts=starts)
+    d = res.to_dict()
+    if as_json:
+        click.echo(_dump(d))
+        return
+    click.echo(f"friction mu {d['mu']:g}: cone half-angle {d['cone_half_angle_deg']:.1f} deg "
+               "(a pinch holds by friction when both angles are below it)")
+    click.echo("finger  gap_mm  thumb_angle_deg  finger_angle_deg  margin_deg  others  "
+               "collision-free")
+    for pr in d["pinches"]:
+        click.echo(f"{pr['finger']:7s} {pr['gap_mm']:6.1f}  {pr['thumb_angle_deg']:15.1f}  "
+                   f"{pr['finger_angle_deg']:16.1f}  {pr['margin_deg']:+10.1f}  "
+                   f"{pr['others']:6s}  "
+                   f"{_pinch_hits(pr)}")
+
+
 # ---- dexgrasp design ... ------------------------------------------------------------------
 @cli.group()
 def design():
@@ -255,3 +285,10 @@ cli.add_command(__import__("dexgrasp.cli_plan").cli_plan.plan_group)
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())
+
+
+def _pinch_hits(pr) -> str:
+    if pr["collision_free"]:
+        return "yes"
+    hits = ", ".join(f"{a}-{b} {d:g} mm" for a, b, d in pr["collisions"])
+    return f"NO, none found; best shown: {hits}"

@@ -145,3 +145,14 @@ def test_lift_protocol_lifts_from_the_grasp_pose(pinch):
     res = check_posture(pinch, "dexgraspnet2")
     assert res.lift_rise_mm is not None and res.lift_rise_mm > 30.0, res.reasons
     assert res.passed, res.reasons
+
+
+def test_net_force_at_release_is_the_sum_of_the_contact_forces(pinch_result):
+    """The recorded net force is the vector the fixture carried when it let go; its norm is
+    reported beside the palm-frame vector, and it is bounded by the summed contact forces
+    (the squeeze forces of the same instant; friction adds at most mu times the normal)."""
+    F = np.asarray(pinch_result.release_net_force_palm_n)
+    assert F.shape == (3,) and np.all(np.isfinite(F))
+    assert pinch_result.release_net_force_n == pytest.approx(np.linalg.norm(F), abs=1e-3)
+    total = sum(pinch_result.squeeze_contact_links.values())
+    assert pinch_result.release_net_force_n <= (1.0 + 0.8) * total + 1e-6

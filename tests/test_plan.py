@@ -191,3 +191,51 @@ def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
     (row,) = json.loads(capsys.readouterr().out)
     assert row["passed"] and row["screened"] == 1 and row["written"] is None
     assert path.read_text() == src.read_text()
+
+
+def test_reach_closes_the_named_digits_from_the_grasp_on_within_limits(tmp_path):
+    path = LIB / "02_small_diameter.yaml"
+    data = yaml.safe_load(path.read_text())
+    post0 = load_posture(path)
+    post = load_posture(_write(tmp_path, apply_candidate(data, Candidate(
+        reach_deg=10.0, reach_digits=("ring", "thumb"))), path.name))
+    lim = actuator_limits_deg()
+    moved = ["ring_mcp", "ring_pip", "thumb_cmc", "thumb_mcp", "thumb_ip"]
+    gi = [k.stage for k in post.keyframes].index("grasp")
+    for j, (k0, k) in enumerate(zip(post0.keyframes, post.keyframes, strict=True)):
+        d = np.degrees(k.actuators - k0.actuators)
+        for i, n in enumerate(ACTUATOR_NAMES):
+            if n in moved and j >= gi:
+                want = min(np.degrees(k0.actuators[i]) + 10.0, lim[n][1])
+                assert np.degrees(k.actuators[i]) == pytest.approx(want, abs=0.01), n
+            else:
+                assert d[i] == pytest.approx(0.0, abs=1e-9), (j, n)
+
+
+def test_short_digits_and_push_offset_read_the_screened_result():
+    from types import SimpleNamespace
+
+    from dexgrasp.grasping.check import PostureResult
+    from dexgrasp.grasping.plan import _push_offset_mm, _short_digits
+    path = LIB / "14_tripod.yaml"
+    post = load_posture(path)
+    res = PostureResult("f", 14, "o", "dexgrasp", reasons=["VF2"],
+                        contact_links={"thumb_distal": 1.0, "index_distal": 2.0},
+                        release_net_force_palm_n=[0.0, 6.0, -8.0], release_net_force_n=10.0)
+    ev = SimpleNamespace(data=yaml.safe_load(path.read_text()), results={Candidate(): res},
+                         groups=post.expected_contacts)
+    assert _short_digits(ev, Candidate()) == ("middle",)   # VF2 needs index and middle
+    np.testing.assert_allclose(_push_offset_mm(ev, Candidate()), [0.0, -1.8, 2.4])
+    from dexgrasp.grasping.plan import _palm_short
+    assert not _palm_short(ev, Candidate())               # #14 lists no palm
+    tool = LIB / "05_light_tool.yaml"
+    no_palm = PostureResult("f", 5, "o", "dexgrasp", reasons=["VF1"],
+                            contact_links={"index_distal": 1.0})
+    ev_tool = SimpleNamespace(data=yaml.safe_load(tool.read_text()),
+                              results={Candidate(): no_palm},
+                              groups=load_posture(tool).expected_contacts)
+    assert _palm_short(ev_tool, Candidate())
+    weak = PostureResult("f", 14, "o", "dexgrasp", reasons=["VF2"], release_net_force_n=1.0,
+                         release_net_force_palm_n=[1.0, 0.0, 0.0])
+    ev.results = {Candidate(): weak}
+    assert _push_offset_mm(ev, Candidate()) is None       # below the 2 N threshold

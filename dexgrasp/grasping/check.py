@@ -57,6 +57,12 @@ class PostureResult:
     motors: str = "on"               # the motor-supply mode of the rollout (MOTOR_MODES)
     squeeze_contact_links: dict[str, float] = field(default_factory=dict)  # [N], object fixed
     hand_self_contact_n: float | None = None  # PyBullet hand-hand normal force at squeeze [N]
+    #: net force of the hand on the object [N] in the palm frame, at the instant the fixture
+    #: lets go (normal and friction forces of every contact summed): what the fixture was
+    #: carrying. A balanced grasp has ~0; a large value means the object is pushed away when
+    #: released (the digits' forces do not oppose each other)
+    release_net_force_palm_n: list[float] | None = None
+    release_net_force_n: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -84,6 +90,17 @@ def _contacts(r, body):
         pts.append(c[6])                    # on the object
         nrm.append(-np.asarray(c[7]))       # contactNormalOnB points B -> A; into the object
     return links, np.array(pts).reshape(-1, 3), np.array(nrm).reshape(-1, 3)
+
+
+def _net_force_palm(r, body) -> np.ndarray:
+    """Net force [N] of the hand's contacts on ``body``, in the palm frame: each contact's
+    normal force (along ``contactNormalOnB``, from the object towards the hand, reversed) plus
+    its two friction forces (PyBullet reports them as acting on body A, the hand; the object
+    gets the reaction)."""
+    F = np.zeros(3)
+    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+        F += -c[9] * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
+    return r.link_poses()["palm"][:3, :3].T @ F
 
 
 def _self_contact_n(r) -> float:
@@ -204,6 +221,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             cut = next((i for i, k in enumerate(kf) if k.stage == "squeeze"), cut)
         tr = r.run(frames[:cut])
         if tr.status == "ok" and cut < len(frames):
+            _record_release(res, r, body)
             p.removeConstraint(fix, physicsClientId=r.cid)
             fix = None
             tr = r.run(frames[cut:])
@@ -214,6 +232,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         res.squeeze_contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
         res.hand_self_contact_n = round(_self_contact_n(r), 4)
         if fix is not None:
+            _record_release(res, r, body)
             p.removeConstraint(fix, physicsClientId=r.cid)
         squeeze = kf[-1].actuators
         tr = r.run([Keyframe(squeeze, proto.settle_s, powered=hold_power, label="settle")])
@@ -248,6 +267,12 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
     finally:
         if not keep_open:
             r.close()
+
+
+def _record_release(res, r, body) -> None:
+    F = _net_force_palm(r, body)
+    res.release_net_force_palm_n = [round(float(v), 4) for v in F]
+    res.release_net_force_n = round(float(np.linalg.norm(F)), 4)
 
 
 def _quality(pts, nrm, mu, com):

@@ -19,19 +19,26 @@
   its worm drives hold like a post (two saturated motors pushing against each other leave the
   object in an unstable balance when it is released);
 - ``offset_mm``: a shift of the palm in its own frame (+x palmar: towards an object in front of
-  the palm; +y radial; +z distal), applied to ``hand_pose``; the approach keeps its offset.
+  the palm; +y radial; +z distal), applied to ``hand_pose``; the approach keeps its offset;
+- ``reach_deg`` / ``reach_digits``: the digits of an unmet contact group that do not touch
+  the object close further (their flexion actuators, from the grasp keyframe on, within
+  limits; a digit already at its limits is not tried).
 
 Friction, gains, masses and the world are untouched: every candidate is judged by the same
-protocol (default ``dexgrasp``) as the final check. The search is deterministic for a seed:
-the file as it is; squeeze 12 and 25 deg; for pad grasps the centring, for pad and side grasps
-the thumb post; finger abduction x0.5 and x0; thumb_abd +-12 deg; squeeze 40 deg; a greedy
-pass over the palm offset (+-4 mm along palmar, distal, radial; a second step where one
-helps); then seeded random perturbations of the best so far; each step keeps the best
-candidate so far and the search stops at the first pass or when ``budget`` rollouts are spent.
-Candidates are screened with the protocol's ``fail_fast`` variant (the rollout stops at the
-first failed check); the winner is re-checked with the full protocol, and that result is what
-:class:`TuneResult` reports and the written file's notes cite. A file is written only when
-its best candidate scores above the file as it was.
+protocol (default ``dexgrasp``) as the final check. The search is deterministic for a seed: the
+file as it is; then what its own failure points at: the digits that do not touch closed 8 and
+16 deg further, a palm that does not touch moved 2 and 4 mm palmar (towards the object), and,
+when the hand pushed the object with a net force above 2 N at the instant the fixture let go
+(``release_net_force_palm_n``), the palm moved 3 and 6 mm so the object starts where the digits
+push it; squeeze 12 and 25 deg; for pad grasps the centring, for pad and side grasps the thumb
+post; finger abduction x0.5 and x0; thumb_abd +-12 deg; squeeze 40 deg; a greedy pass over the
+palm offset (+-4 mm along palmar, distal, radial; a second step where one helps); then seeded
+random perturbations of the best so far; each step keeps the best candidate so far and the
+search stops at the first pass or when ``budget`` rollouts are spent. Candidates are screened
+with the protocol's ``fail_fast`` variant (the rollout stops at the first failed check); the
+winner is re-checked with the full protocol, and that result is what :class:`TuneResult`
+reports and the written file's notes cite. A file is written only when its best candidate
+scores above the file as it was.
 
 Scores (:func:`score`): a pass scores 1000 minus the worst drift [mm] and rotation [deg];
 otherwise each held disturbance direction scores 100; each contact group scores up to 30 for
@@ -74,13 +81,22 @@ class Candidate:
     thumb_abd_deg: float = 0.0
     centre: bool = False
     thumb_post: bool = False
+    reach_deg: float = 0.0             # extra flexion of ``reach_digits`` at grasp and squeeze
+    reach_digits: tuple[str, ...] = ()
 
     def label(self) -> str:
         s = "file" if self.squeeze_deg is None else f"{self.squeeze_deg:g}"
         return (f"squeeze {s} deg, offset {tuple(round(v, 1) for v in self.offset_mm)} mm, "
                 f"finger abduction x{self.abd_scale:g}, thumb_abd {self.thumb_abd_deg:+g} deg"
                 f"{', object centred between the tips' if self.centre else ''}"
-                f"{', thumb held at its grasp target' if self.thumb_post else ''}")
+                f"{', thumb held at its grasp target' if self.thumb_post else ''}"
+                f"{reach_label(self)}")
+
+
+def reach_label(c: Candidate) -> str:
+    if not (c.reach_deg and c.reach_digits):
+        return ""
+    return f", {'+'.join(c.reach_digits)} closed {c.reach_deg:+g} deg further"
 
 
 @dataclass
@@ -172,7 +188,23 @@ def apply_candidate(data: dict, cand: Candidate) -> dict:
                                cand.squeeze_deg)
             sq[n] = round(float(np.clip(v, lim[n][0], lim[n][1])), 2)
         out["keyframes"][si]["actuators_deg"] = sq
+    if cand.reach_deg and cand.reach_digits:
+        _reach(out, cand)
     return out
+
+
+def _reach(out: dict, cand: Candidate) -> None:
+    """Close ``cand.reach_digits`` ``cand.reach_deg`` further (flexion actuators, within
+    limits) in the grasp keyframe and every keyframe after it, so a digit that stops short of
+    the object reaches it."""
+    from dexgrasp.library.posture import actuator_limits_deg
+    lim = actuator_limits_deg()
+    gi = last_stage(out["keyframes"], "grasp")
+    eff = effective_actuators(out["keyframes"])
+    names = [n for d in cand.reach_digits for n in _FLEX.get(d, ())]
+    for kf, e in list(zip(out["keyframes"], eff, strict=True))[gi:]:
+        for n in names:
+            kf["actuators_deg"][n] = round(float(np.clip(e[n] + cand.reach_deg, *lim[n])), 2)
 
 
 def _met(group, forces) -> float:
@@ -270,6 +302,53 @@ def _header(text: str) -> list[str]:
     return joined.splitlines()
 
 
+def _short_digits(ev, cand) -> tuple[str, ...]:
+    """Digits of the unmet contact groups that do not touch the object after release in
+    ``cand``'s screened result (palm excluded: it has no actuator)."""
+    res = ev.results.get(cand)
+    if res is None or res.passed:
+        return ()
+    from dexgrasp.library.posture import digit_of
+    touching = {ln for ln, f in res.contact_links.items() if f > 1e-3}
+    out = set()
+    for g in ev.groups:
+        if g.unmet(touching):
+            out |= {digit_of(ln) for ln in g.links} - {digit_of(ln) for ln in touching}
+    # a digit already closed to its limits at the squeeze cannot reach further
+    from dexgrasp.library.posture import actuator_limits_deg
+    lim = actuator_limits_deg()
+    data = apply_candidate(ev.data, cand)
+    sq = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "squeeze")]
+    room = {d for d in out - {"palm"}
+            if any(sq[n] < lim[n][1] - 1.0 for n in _FLEX.get(d, ()))}
+    return tuple(sorted(room))
+
+
+def _palm_short(ev, cand) -> bool:
+    """Whether an unmet contact group lists the palm and the palm does not touch."""
+    res = ev.results.get(cand)
+    if res is None or res.passed or res.contact_links.get("palm", 0.0) > 1e-3:
+        return False
+    touching = {ln for ln, f in res.contact_links.items() if f > 1e-3}
+    return any(g.unmet(touching) and "palm" in g.links for g in ev.groups)
+
+
+_PUSH_MIN_N = 2.0    # a net force at release above this [N] moves the object ...
+_PUSH_STEP_MM = 3.0  # ... by this much along it
+
+
+def _push_offset_mm(ev, cand):
+    """A palm shift [mm, palm frame] that moves the object ``_PUSH_STEP_MM`` along the net
+    force the hand put on it when the fixture let go (``None`` below ``_PUSH_MIN_N``): the
+    object is placed where the digits would push it."""
+    res = ev.results.get(cand)
+    if res is None or res.passed or not res.release_net_force_n or \
+            res.release_net_force_n < _PUSH_MIN_N:
+        return None
+    F = np.asarray(res.release_net_force_palm_n, float)
+    return -_PUSH_STEP_MM * F / np.linalg.norm(F)
+
+
 class _Evaluator:
     """Runs candidates of one posture file through a protocol; keeps every trial."""
 
@@ -285,6 +364,8 @@ class _Evaluator:
         self.tmp = Path(tempfile.mkdtemp(prefix="dexgrasp-plan-"))
         self.trials: list[dict] = []
         self.seen: dict[Candidate, float] = {}
+        self.results: dict = {}     # screened results by candidate
+        self.groups = ()
         self.passed_result = None   # a screened pass: fail-fast changed nothing, so it is final
 
     def run(self, cand: Candidate, *, full: bool = False):
@@ -295,8 +376,10 @@ class _Evaluator:
         posture = load_posture(f)
         res = check_posture(posture, self.proto if full else self.screen, kin=self.kin)
         sc = score(res, posture.expected_contacts)
+        self.groups = posture.expected_contacts
         if not full:
             self.seen[cand] = sc
+            self.results[cand] = res
         self.trials.append({"candidate": cand.label(), "full_protocol": full,
                             "score": round(sc, 2), "passed": res.passed,
                             "reasons": res.reasons, "drift_mm": res.drift_mm,
@@ -327,6 +410,21 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         return res.passed
 
     done = trial(Candidate())
+    # the file's own failure first: digits that do not touch close further; an object the
+    # digits push away (net force at release) is placed where they push it
+    short = _short_digits(ev, best)
+    for deg in (8.0, 16.0):
+        if short:
+            done = done or trial(replace(best, reach_deg=deg, reach_digits=short))
+    if _palm_short(ev, best):   # the palm does not touch: move it towards the object
+        for mm in (2.0, 4.0):
+            off = tuple(float(v) for v in np.asarray(best.offset_mm) + (mm, 0.0, 0.0))
+            done = done or trial(replace(best, offset_mm=off))
+    push = _push_offset_mm(ev, best)
+    for k in (1.0, 2.0):
+        if push is not None:
+            off = tuple(round(float(v), 1) for v in np.asarray(best.offset_mm) + k * push)
+            done = done or trial(replace(best, offset_mm=off))
     pinch = ev.data["feix"]["opposition"] == "pad" and \
         np.linalg.norm(_centring_mm(ev.data, Candidate())) < 15.0
     for sq in (12.0, 25.0):

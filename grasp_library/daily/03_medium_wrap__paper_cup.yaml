@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 67.68, thumb_mcp: 0.0, thumb_ip: 48.0, index_mcp: 65.49, index_pip: 44.88, middle_mcp: 45.71, middle_pip: 43.01, ring_mcp: 24.64, ring_pip: 36.9, little_mcp: 13.68, little_pip: 14.04}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.68, thumb_ip: 60.0, index_mcp: 77.49, index_pip: 56.88, middle_mcp: 57.71, middle_pip: 55.01, ring_mcp: 36.64, ring_pip: 48.9, little_mcp: 25.68, little_pip: 26.04}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 67.68, thumb_mcp: 0.0, thumb_ip: 48.0, index_mcp: 65.49, index_pip: 44.88, middle_mcp: 45.71, middle_pip: 43.01, ring_mcp: 24.64, ring_pip: 36.9, little_mcp: 21.68, little_pip: 22.04}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.68, thumb_ip: 60.0, index_mcp: 77.49, index_pip: 56.88, middle_mcp: 57.71, middle_pip: 55.01, ring_mcp: 36.64, ring_pip: 48.9, little_mcp: 33.68, little_pip: 34.04}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -20,4 +20,7 @@ notes: >-
   Feix #3 Medium Wrap adapted from 03_medium_wrap.yaml (prim_cylinder_medium) to paper_cup by
   `dexgrasp plan adapt`: palm moved 22.5 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 0.6, 'index': 0.68, 'middle': 0.64, 'ring': 0.6, 'little': 0.4} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 3, 2 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, little closed +8 deg further; full-protocol
+  result PASS.

@@ -4,15 +4,15 @@
 feix: {id: 3, name: Medium Wrap, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: pliers
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-41.1, -86.9, -31.6]
+  position_mm: [-42.3, -84.18, -31.46]
   rpy_deg: [-70.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 42.38, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 98.13, index_pip: 71.28, middle_mcp: 72.5, middle_pip: 75.26, ring_mcp: 40.26, ring_pip: 76.26, little_mcp: 26.56, little_pip: 63.18}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 30.38, thumb_ip: 80.0, index_mcp: 110.13, index_pip: 83.28, middle_mcp: 84.5, middle_pip: 87.26, ring_mcp: 52.26, ring_pip: 88.26, little_mcp: 38.56, little_pip: 75.18}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 42.38, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 114.13, index_pip: 87.28, middle_mcp: 72.5, middle_pip: 75.26, ring_mcp: 40.26, ring_pip: 76.26, little_mcp: 42.56, little_pip: 79.18}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 30.38, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 84.5, middle_pip: 87.26, ring_mcp: 52.26, ring_pip: 88.26, little_mcp: 54.56, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -20,4 +20,9 @@ notes: >-
   Feix #3 Medium Wrap adapted from 03_medium_wrap.yaml (prim_cylinder_medium) to pliers by
   `dexgrasp plan adapt`: palm moved 5.0 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 1.28, 'index': 1.08, 'middle': 1.12, 'ring': 1.24, 'little': 1.8} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 3, 6 screened rollouts): squeeze file deg, offset (-1.2, 0.8,
+  2.6) mm, finger abduction x1, thumb_abd +0 deg, index+little closed +16 deg further; full-
+  protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
+  'thumb_distal'] touch the object (thumb_proximal; digits thumb), need 2 link(s) on 1
+  digit(s).

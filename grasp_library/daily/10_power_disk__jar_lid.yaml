@@ -4,7 +4,7 @@
 feix: {id: 10, name: Power Disk, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: jar_lid
 hand_pose:            # the palm frame in the object frame
-  position_mm: [92.5, 0.0, -23.6]
+  position_mm: [84.1, -1.0, -20.6]
   rpy_deg: [0.0, -90.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -21,6 +21,6 @@ notes: >-
   plan adapt`: palm moved -1.5 mm along its normal; auto-grasp closing fraction per digit
   {'thumb': 1.16, 'index': 0.96, 'middle': 1.0, 'ring': 0.92, 'little': 0.96} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze 25 deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +12 deg; full-protocol result FAIL: penetration 2.18
+  tune` (protocol dexgrasp, seed 4, 6 screened rollouts): squeeze file deg, offset (3.0, -1.0,
+  8.4) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: penetration 2.17
   mm > 1 mm.

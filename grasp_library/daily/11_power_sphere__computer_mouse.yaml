@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 90, index_abd: 0.0, index_mcp: 10, middle_abd: 0.0, middle_mcp: 10, ring_abd: 0.0, ring_mcp: 10, little_abd: 0.0, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 77.4, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 62.15, ring_mcp: 104.08, ring_pip: 46.52, little_mcp: 96.64, little_pip: 49.2}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 65.4, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 74.15, ring_mcp: 116.08, ring_pip: 58.52, little_mcp: 108.64, little_pip: 61.2}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 77.4, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 62.15, ring_mcp: 104.08, ring_pip: 46.52, little_mcp: 104.64, little_pip: 57.2}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 65.4, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 74.15, ring_mcp: 116.08, ring_pip: 58.52, little_mcp: 116.64, little_pip: 69.2}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,9 +21,9 @@ notes: >-
   by `dexgrasp plan adapt`: palm moved 14.5 mm along its normal; auto-grasp closing fraction
   per digit {'thumb': 1.8, 'index': 1.8, 'middle': 1.36, 'ring': 1.16, 'little': 1.2} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze file deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x0, thumb_abd +0 deg; full-protocol result FAIL: penetration 2.94
-  mm > 1 mm; VF2: 2 of ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal',
-  'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal',
-  'little_proximal', 'little_middle', 'little_distal'] touch the object (middle_distal,
-  ring_distal; digits middl.
+  tune` (protocol dexgrasp, seed 4, 6 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, little closed +8 deg further; full-protocol
+  result FAIL: penetration 2.94 mm > 1 mm; VF2: 3 of ['index_proximal', 'index_middle',
+  'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
+  'ring_middle', 'ring_distal', 'little_proximal', 'little_middle', 'little_distal'] touch the
+  object (middle_distal, ring_distal, little_dista.

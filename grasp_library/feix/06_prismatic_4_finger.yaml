@@ -4,7 +4,7 @@
 feix: {id: 6, name: Prismatic 4 Finger, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: abducted}
 object: prim_cylinder_prismatic
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-61.0, -125.0, 0.0]
+  position_mm: [-61.1, -122.0, 0.0]
   rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -21,8 +21,8 @@ notes: >-
   from the palm; MCPs flexed, PIPs moderately flexed so the pads face the thumb. Kinematic
   search: links within 1 mm of the object at the grasp keyframe: index_distal, little_distal,
   middle_distal, ring_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 0, 9 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
-  x1, thumb_abd +12 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the
-  object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
+  seed 3, 6 screened rollouts): squeeze file deg, offset (-0.1, 0.0, 3.0) mm, finger abduction
+  x1, thumb_abd +0 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object
+  (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
   'middle_distal', 'ring_distal', 'little_distal'] touch the object (none; digits none), need
   4 link(s) on 4 digit(s); disturbance +x: object prim_cylinder_prismatic flung away; di.

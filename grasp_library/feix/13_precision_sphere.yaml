@@ -4,7 +4,7 @@
 feix: {id: 13, name: Precision Sphere, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: abducted}
 object: prim_sphere_40
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-60.0, 15.0, -130.0]
+  position_mm: [-62.0, 20.6, -129.6]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -20,8 +20,8 @@ notes: >-
   Precision sphere: a 40 mm sphere held by the fingertips and the thumb tip, clear of the
   palm. Kinematic search: links within 1 mm of the object at the grasp keyframe:
   little_distal, middle_distal, middle_middle, ring_distal, ring_middle, thumb_distal. Tuned
-  by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 9 screened rollouts): squeeze 12 deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x0.5, thumb_abd +0 deg; full-protocol result
+  by `dexgrasp plan tune` (protocol dexgrasp, seed 3, 6 screened rollouts): squeeze file deg,
+  offset (-2.0, 5.6, 0.4) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result
   FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1
   digit(s); VF2: 0 of ['index_distal', 'middle_distal', 'ring_distal', 'little_distal'] touch
   the object (none; digits none), need 4 link(s) on 4 digit(s); disturbance +x: object

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 40, thumb_cmc: 2, thumb_mcp: 12, index_mcp: 30, index_pip: 30, middle_abd: -10, middle_mcp: 16, middle_pip: 24, ring_abd: 10, ring_mcp: 16, ring_pip: 30, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 2.3, thumb_mcp: 14, middle_mcp: 46.5, middle_pip: 69.8, ring_mcp: 20.9, ring_pip: 39.2}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 14.3, thumb_mcp: 26.0, thumb_ip: 12.0, middle_mcp: 58.5, middle_pip: 81.8, ring_mcp: 32.9, ring_pip: 51.2}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 18.3, thumb_mcp: 30.0, middle_mcp: 62.5, middle_pip: 85.8, ring_mcp: 36.9, ring_pip: 55.2, thumb_ip: 16.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 30.3, thumb_mcp: 42.0, thumb_ip: 28.0, middle_mcp: 74.5, middle_pip: 89.02, ring_mcp: 48.9, ring_pip: 67.2}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
   - {vf: 2, links: [middle_middle, middle_distal, ring_middle, ring_distal], min: 2, min_digits: 2}
@@ -21,9 +21,10 @@ notes: >-
   3-4), the index resting on top; little curled away. Weak first guess: the thumb does not
   reach the pen kinematically. Kinematic search: links within 1 mm of the object at the grasp
   keyframe: middle_distal, ring_distal, ring_middle. Not reached kinematically: VF1 (to tune
-  in simulation). Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 9 screened
-  rollouts): squeeze 12 deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg;
-  full-protocol result FAIL: VF1: 0 of ['thumb_distal', 'thumb_proximal'] touch the object
-  (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['middle_middle',
-  'middle_distal', 'ring_middle', 'ring_distal'] touch the object (none; digits none), need 2
-  link(s) on 2 digit(s); disturbance +x: object prim_rod_pen flung aw.
+  in simulation). Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 3, 6 screened
+  rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0
+  deg, middle+ring+thumb closed +16 deg further; full-protocol result FAIL: VF1: 0 of
+  ['thumb_distal', 'thumb_proximal'] touch the object (none; digits none), need 1 link(s) on 1
+  digit(s); VF2: 0 of ['middle_middle', 'middle_distal', 'ring_middle', 'ring_distal'] touch
+  the object (none; digits none), need 2 link(s) on 2 digit(s); disturbance +x: object
+  prim_rod_pen flung aw.

@@ -4,7 +4,7 @@
 feix: {id: 27, name: Quadpod, category: precision, opposition: pad, virtual_fingers: "2-4", thumb: abducted}
 object: prim_sphere_20
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-43.23, -8.52, -116.02]
+  position_mm: [-39.13, -8.42, -107.92]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -20,8 +20,8 @@ notes: >-
   Quadpod: a 20 mm sphere between the thumb tip and the index, middle and ring fingertips;
   little curled away. Kinematic search: links within 1 mm of the object at the grasp keyframe:
   index_distal, middle_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 1, 9 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
-  x1, thumb_abd +12 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the
-  object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
-  'middle_distal', 'ring_distal'] touch the object (none; digits none), need 3 link(s) on 3
-  digit(s); disturbance +x: object prim_sphere_20 flung away; disturbance -x: object prim_.
+  seed 3, 6 screened rollouts): squeeze file deg, offset (4.1, 0.1, 8.1) mm, finger abduction
+  x1, thumb_abd +0 deg; full-protocol result FAIL: VF2: 0 of ['index_distal', 'middle_distal',
+  'ring_distal'] touch the object (none; digits none), need 3 link(s) on 3 digit(s);
+  disturbance +x: object prim_sphere_20 flung away; disturbance +y: object prim_sphere_20
+  flung away; disturbance -z: object prim_sphere_20 flung away.

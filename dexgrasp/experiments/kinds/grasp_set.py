@@ -61,6 +61,11 @@ def _perturbed(posture, trial, seed, noise_mm):
     return replace(posture, hand_pose_T_object_palm=T), [round(float(v), 3) for v in d]
 
 
+#: metrics shown in the report's per-trial table, in this order (the rest follow in the JSON)
+_TABLE_FIRST = ("feix_type", "object", "drift_mm", "rotation_deg", "penetration_mm", "epsilon",
+                "release_net_force_n", "max_current_a")
+
+
 def run_trial(config, trial, seed, trial_dir):
     from dexgrasp.grasping.check import check_posture
     from dexgrasp.library.posture import load_posture
@@ -81,6 +86,8 @@ def run_trial(config, trial, seed, trial_dir):
     d = res.to_dict()
     d.update(category=posture.feix.category, name=posture.feix.name,
              feix_type=f"{posture.feix.id:02d} {posture.feix.name}", palm_shift_mm=shift)
+    # the report's trial table shows the first scalar metrics: the headline ones go first
+    d = {k: d[k] for k in _TABLE_FIRST if k in d} | d
     return {"passed": res.passed, "reason": "; ".join(res.reasons) or None, "metrics": d,
             "artifacts": artifacts}
 

@@ -1,0 +1,201 @@
+"""Pad-to-pad pinch opposition of the thumb with each finger, against the friction cone.
+
+A two-contact pinch of an object of width ``gap`` between the thumb pad and a finger pad is in
+force closure (for forces) exactly when the line joining the two contact points lies inside
+both contacts' friction cones (Nguyen 1988, "Constructing force-closure grasps", IJRR 7(3)):
+the angle between the contact line and each pad's normal must be below ``atan(mu)``. This
+analysis asks, for each finger and gap, how well the model can do at best:
+
+    minimise   max(angle(line, n_thumb), angle(line, -n_finger))
+    subject to |p_finger - p_thumb| = gap, actuators within limits,
+
+over the thumb's four and the finger's three actuators, where ``p`` is a digit's
+``{digit}_tip`` frame origin (the centre of its pad, on the surface) and ``n`` its +x axis (the
+pad normal). The other three fingers are either open (every actuator at 0) or curled out of the
+way (MCP and PIP cranks at their limits, abduction 0), whichever gives the better collision-
+free pinch, as a person tucks the fingers not in the pinch. Solved by bounded least squares
+from seeded multi-starts (and the finger's solutions at the gaps before): every start first
+without regard to collisions, then the best four solutions whose non-adjacent links penetrate
+again from there, with the penetration (python-fcl) as a penalty residual; a solution whose
+non- adjacent links still penetrate more than 1 mm is discarded, except that the thumb-finger
+distal pair may touch; when every start collides, the best colliding one is reported with its
+collisions. The result's ``margin_deg`` = ``atan(mu)`` - worst angle: positive means a pinch of
+that width can hold by friction alone at the pads' centres, negative that no posture of this
+hand can (an object pinched there is squeezed out).
+
+Frames: palm frame (``dexgrasp/hand/data/dexlink.yaml``); angles reported in degrees.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from dexgrasp.hand.names import ACTUATOR_NAMES, LONG_FINGERS
+
+__all__ = ["PinchResult", "OppositionResult", "pinch_opposition", "DEFAULT_GAPS_MM"]
+
+DEFAULT_GAPS_MM = (5.0, 20.0, 40.0)
+_N_STARTS = 16
+_FD_STEP = 1e-6         # finite-difference step in normalised actuator units
+_N_REPAIR = 4          # colliding solutions pushed out of collision, best first
+_GAP_WEIGHT = 3.0e3       # residual weight of the gap error [1/m], against unit-less angles
+_MAX_PENETRATION_M = 1.0e-3
+_PEN_WEIGHT = 300.0       # residual per metre of penetration (1 mm ~ 0.3, an angle of 17 deg)
+
+
+@dataclass(frozen=True)
+class PinchResult:
+    finger: str
+    gap_mm: float
+    achieved_gap_mm: float
+    thumb_angle_deg: float     # contact line vs the thumb pad normal
+    finger_angle_deg: float    # contact line vs the finger pad normal (reversed)
+    worst_angle_deg: float
+    margin_deg: float          # atan(mu) - worst angle; > 0 holds by friction
+    collision_free: bool
+    actuators_deg: dict
+    collisions: tuple = ()     # (link_a, link_b, depth_mm) when not collision-free
+    others: str = "open"       # the other fingers: "open" or "curled"
+
+
+@dataclass(frozen=True)
+class OppositionResult:
+    mu: float
+    cone_half_angle_deg: float
+    seed: int
+    pinches: tuple[PinchResult, ...]
+
+    def to_dict(self) -> dict:
+        return {"mu": self.mu, "cone_half_angle_deg": round(self.cone_half_angle_deg, 3),
+                "seed": self.seed, "pinches": [asdict(p) for p in self.pinches]}
+
+
+def _rest(kin, finger, others) -> np.ndarray:
+    """Actuators [rad] of the digits not in the pinch: open (0) or curled (flexion cranks at
+    their upper limits)."""
+    a = np.zeros(len(ACTUATOR_NAMES))
+    if others == "curled":
+        hi = kin.actuator_limits.hi
+        for i, n in enumerate(ACTUATOR_NAMES):
+            if n.endswith(("_mcp", "_pip")) and not n.startswith(("thumb_", finger + "_")):
+                a[i] = hi[i]
+    return a
+
+
+def _geometry(kin, idx, lo, span, u, finger, rest):
+    a = rest.copy()
+    a[idx] = lo[idx] + span[idx] * np.clip(u, 0.0, 1.0)
+    P = kin.forward(kin.actuators_to_joints(a, check=False))
+    Tt, Tf = P["thumb_tip"], P[f"{finger}_tip"]
+    return Tt[:3, 3], Tt[:3, 0], Tf[:3, 3], Tf[:3, 0], a, P
+
+
+def _angles(pt, nt, pf, nf):
+    v = pf - pt
+    L = float(np.linalg.norm(v))
+    e = v / max(L, 1e-12)
+    at = float(np.degrees(np.arccos(np.clip(e @ nt, -1.0, 1.0))))
+    af = float(np.degrees(np.arccos(np.clip(-e @ nf, -1.0, 1.0))))
+    return L, at, af
+
+
+def _solve(kin, hc, finger, gap_m, mu, rng, n_starts, others, warm=()):
+    """The best pinch (:class:`PinchResult`) and its normalised actuators ``u``."""
+    lo, hi = kin.actuator_limits.lo, kin.actuator_limits.hi
+    span = hi - lo
+    idx = np.array([i for i, n in enumerate(ACTUATOR_NAMES)
+                    if n.startswith(("thumb_", finger + "_"))])
+    rest = _rest(kin, finger, others)
+    allowed = {frozenset(("thumb_distal", f"{finger}_distal"))}
+
+    def res(u, w_pen):
+        pt, nt, pf, nf, _, P = _geometry(kin, idx, lo, span, u, finger, rest)
+        v = pf - pt
+        L = np.linalg.norm(v)
+        e = v / max(L, 1e-12)
+        out = [(L - gap_m) * _GAP_WEIGHT, 1.0 - e @ nt, 1.0 + e @ nf]
+        if w_pen:   # penetration of non-adjacent links beyond the allowance, as a penalty
+            out.append(w_pen * sum(max(0.0, c.depth - _MAX_PENETRATION_M / 2) for c in
+                                   hc.check({n: P[n] for n in hc.links})
+                                   if frozenset((c.link_a, c.link_b)) not in allowed))
+        return np.array(out)
+
+    def geo_res(U):
+        """The angle/gap residuals of a batch ``U`` (n, k) of normalised actuators."""
+        A = np.broadcast_to(rest, (len(U), len(rest))).copy()
+        A[:, idx] = lo[idx] + span[idx] * np.clip(U, 0.0, 1.0)
+        P = kin.forward(kin.actuators_to_joints(A, check=False))
+        Tt, Tf = P["thumb_tip"], P[f"{finger}_tip"]
+        v = Tf[:, :3, 3] - Tt[:, :3, 3]
+        L = np.linalg.norm(v, axis=1)
+        e = v / np.maximum(L, 1e-12)[:, None]
+        return np.stack([(L - gap_m) * _GAP_WEIGHT, 1.0 - np.sum(e * Tt[:, :3, 0], axis=1),
+                         1.0 + np.sum(e * Tf[:, :3, 0], axis=1)], axis=1)
+
+    def geo_jac(u, w_pen):
+        """Forward-difference Jacobian of the collision-free residuals, one batched FK."""
+        h = np.where(u > 1.0 - 2 * _FD_STEP, -_FD_STEP, _FD_STEP)
+        R = geo_res(u[None, :] + np.vstack([np.zeros(len(u)), np.diag(h)]))
+        return ((R[1:] - R[0]) / h[:, None]).T
+
+    def judge(u):
+        pt, nt, pf, nf, a, P = _geometry(kin, idx, lo, span, u, finger, rest)
+        L, at, af = _angles(pt, nt, pf, nf)
+        worst = max(at, af) + 90.0 * abs(L - gap_m) / max(gap_m, 1e-3)  # a missed gap loses
+        hits = [c for c in hc.check({n: P[n] for n in hc.links})
+                if frozenset((c.link_a, c.link_b)) not in allowed and
+                c.depth > _MAX_PENETRATION_M]
+        return (worst, L, at, af, a, tuple((c.link_a, c.link_b, round(c.depth * 1e3, 2))
+                                           for c in hits))
+
+    starts = [np.asarray(w, float) for w in warm] + [rng.random(len(idx))
+                                                      for _ in range(n_starts)]
+    # every start without regard to collisions (cheap) ...
+    cands = []
+    for u0 in starts:
+        r = least_squares(res, u0, jac=geo_jac, bounds=(0.0, 1.0), args=(0.0,))
+        cands.append(judge(r.x) + (r.x,))
+    # ... then the best few that collide pushed out of collision from there
+    for c in sorted((c for c in cands if c[5]), key=lambda c: c[0])[:_N_REPAIR]:
+        r = least_squares(res, c[6], bounds=(0.0, 1.0), args=(_PEN_WEIGHT,))
+        cands.append(judge(r.x) + (r.x,))
+    free = [c for c in cands if not c[5]]
+    best = min(free, key=lambda c: c[0]) if free else None
+    best_any = min(cands, key=lambda c: c[0])
+    _, L, at, af, a, hits, u = best if best is not None else best_any
+    cone = float(np.degrees(np.arctan(mu)))
+    w = max(at, af)
+    return PinchResult(finger, round(gap_m * 1e3, 3), round(L * 1e3, 3), round(at, 2),
+                       round(af, 2), round(w, 2), round(cone - w, 2), not hits,
+                       {n: round(float(np.degrees(a[i])), 2) for i, n in
+                        enumerate(ACTUATOR_NAMES) if i in set(idx.tolist())}, hits,
+                       others), u
+
+
+def pinch_opposition(kin, *, gaps_mm=DEFAULT_GAPS_MM, mu: float | None = None, seed: int = 0,
+                     fingers=LONG_FINGERS, n_starts: int = _N_STARTS) -> OppositionResult:
+    """The best pad-to-pad pinch of the thumb with each of ``fingers`` at each gap (module
+    docstring). ``mu`` defaults to the world configuration's friction. Deterministic for a
+    seed."""
+    from dexgrasp.collision import HandCollision
+    if mu is None:
+        from dexgrasp.sim.world import WorldConfig
+        mu = WorldConfig().friction
+    hc = HandCollision(kin.spec)
+    out = []
+    for fi, f in enumerate(fingers):
+        warm: dict[str, list] = {"open": [], "curled": []}   # solutions of the other gaps
+        for gi, g in enumerate(gaps_mm):
+            tries = []
+            for k, others in enumerate(("open", "curled")):
+                pr, u = _solve(kin, hc, f, float(g) * 1e-3, float(mu),
+                               np.random.default_rng([seed, fi, gi, k]), n_starts, others,
+                               warm[others])
+                warm[others].append(u)
+                tries.append(pr)
+            # collision-free first, then the larger margin
+            out.append(max(tries, key=lambda t: (t.collision_free, t.margin_deg)))
+    return OppositionResult(float(mu), float(np.degrees(np.arctan(mu))), seed, tuple(out))
