@@ -90,10 +90,10 @@ class Candidate:
                 f"finger abduction x{self.abd_scale:g}, thumb_abd {self.thumb_abd_deg:+g} deg"
                 f"{', object centred between the tips' if self.centre else ''}"
                 f"{', thumb held at its grasp target' if self.thumb_post else ''}"
-                f"{reach_label(self)}")
+                f"{_reach_label(self)}")
 
 
-def reach_label(c: Candidate) -> str:
+def _reach_label(c: Candidate) -> str:
     if not (c.reach_deg and c.reach_digits):
         return ""
     return f", {'+'.join(c.reach_digits)} closed {c.reach_deg:+g} deg further"
@@ -308,14 +308,13 @@ def _short_digits(ev, cand) -> tuple[str, ...]:
     res = ev.results.get(cand)
     if res is None or res.passed:
         return ()
-    from dexgrasp.library.posture import digit_of
+    from dexgrasp.library.posture import actuator_limits_deg, digit_of
     touching = {ln for ln, f in res.contact_links.items() if f > 1e-3}
     out = set()
     for g in ev.groups:
         if g.unmet(touching):
             out |= {digit_of(ln) for ln in g.links} - {digit_of(ln) for ln in touching}
     # a digit already closed to its limits at the squeeze cannot reach further
-    from dexgrasp.library.posture import actuator_limits_deg
     lim = actuator_limits_deg()
     data = apply_candidate(ev.data, cand)
     sq = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "squeeze")]
