@@ -59,8 +59,9 @@ class PostureResult:
     hand_self_contact_n: float | None = None  # PyBullet hand-hand normal force at squeeze [N]
     #: net force of the hand on the object [N] in the palm frame, at the instant the fixture
     #: lets go (normal and friction forces of every contact summed): what the fixture was
-    #: carrying. A balanced grasp has ~0; a large value means the object is pushed away when
-    #: released (the digits' forces do not oppose each other)
+    #: carrying. With only digits touching it is their imbalance, which pushes the object away
+    #: on release; where the palm presses, the wrist's virtual arm adds its push, which an
+    #: enclosing wrap absorbs (a diagnostic, not a pass criterion)
     release_net_force_palm_n: list[float] | None = None
     release_net_force_n: float | None = None
 
