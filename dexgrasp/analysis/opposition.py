@@ -29,6 +29,7 @@ Frames: palm frame (``dexgrasp/hand/data/dexlink.yaml``); angles reported in deg
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -85,14 +86,6 @@ def _rest(kin, finger, others) -> np.ndarray:
     return a
 
 
-def _geometry(kin, idx, lo, span, u, finger, rest):
-    a = rest.copy()
-    a[idx] = lo[idx] + span[idx] * np.clip(u, 0.0, 1.0)
-    P = kin.forward(kin.actuators_to_joints(a, check=False))
-    Tt, Tf = P["thumb_tip"], P[f"{finger}_tip"]
-    return Tt[:3, 3], Tt[:3, 0], Tf[:3, 3], Tf[:3, 0], a, P
-
-
 def _angles(pt, nt, pf, nf):
     v = pf - pt
     L = float(np.linalg.norm(v))
@@ -102,7 +95,17 @@ def _angles(pt, nt, pf, nf):
     return L, at, af
 
 
-def _solve(kin, hc, finger, gap_m, mu, rng, n_starts, others, warm=()):
+class _Candidate(NamedTuple):
+    worst: float        # worst angle [deg], plus a penalty for a missed gap
+    gap_m: float
+    thumb_deg: float
+    finger_deg: float
+    a: np.ndarray       # actuators [rad]
+    hits: tuple         # (link_a, link_b, depth_mm) beyond the allowance
+    u: np.ndarray       # normalised actuators of the pinch's digits
+
+
+def _solve(kin, hc, finger, gap_m, cone_deg, rng, n_starts, others, warm=()):
     """The best pinch (:class:`PinchResult`) and its normalised actuators ``u``."""
     lo, hi = kin.actuator_limits.lo, kin.actuator_limits.hi
     span = hi - lo
@@ -111,23 +114,14 @@ def _solve(kin, hc, finger, gap_m, mu, rng, n_starts, others, warm=()):
     rest = _rest(kin, finger, others)
     allowed = {frozenset(("thumb_distal", f"{finger}_distal"))}
 
-    def res(u, w_pen):
-        pt, nt, pf, nf, _, P = _geometry(kin, idx, lo, span, u, finger, rest)
-        v = pf - pt
-        L = np.linalg.norm(v)
-        e = v / max(L, 1e-12)
-        out = [(L - gap_m) * _GAP_WEIGHT, 1.0 - e @ nt, 1.0 + e @ nf]
-        if w_pen:   # penetration of non-adjacent links beyond the allowance, as a penalty
-            out.append(w_pen * sum(max(0.0, c.depth - _MAX_PENETRATION_M / 2) for c in
-                                   hc.check({n: P[n] for n in hc.links})
-                                   if frozenset((c.link_a, c.link_b)) not in allowed))
-        return np.array(out)
-
-    def geo_res(U):
-        """The angle/gap residuals of a batch ``U`` (n, k) of normalised actuators."""
+    def poses(U):
+        """Link poses of a batch ``U`` (n, k) of normalised actuators, and the actuators."""
         A = np.broadcast_to(rest, (len(U), len(rest))).copy()
         A[:, idx] = lo[idx] + span[idx] * np.clip(U, 0.0, 1.0)
-        P = kin.forward(kin.actuators_to_joints(A, check=False))
+        return kin.forward(kin.actuators_to_joints(A, check=False)), A
+
+    def geo_res(P):
+        """The gap and angle residuals (n, 3) of batched poses ``P``."""
         Tt, Tf = P["thumb_tip"], P[f"{finger}_tip"]
         v = Tf[:, :3, 3] - Tt[:, :3, 3]
         L = np.linalg.norm(v, axis=1)
@@ -135,44 +129,51 @@ def _solve(kin, hc, finger, gap_m, mu, rng, n_starts, others, warm=()):
         return np.stack([(L - gap_m) * _GAP_WEIGHT, 1.0 - np.sum(e * Tt[:, :3, 0], axis=1),
                          1.0 + np.sum(e * Tf[:, :3, 0], axis=1)], axis=1)
 
+    def collisions(P, k=0):
+        """Non-adjacent penetrations of batch entry ``k``, the pinch's own pads excepted."""
+        return [c for c in hc.check({n: P[n][k] for n in hc.links})
+                if frozenset((c.link_a, c.link_b)) not in allowed]
+
+    def res(u, w_pen):
+        P, _ = poses(u[None, :])
+        out = geo_res(P)[0]
+        if w_pen:   # penetration beyond half the allowance, as a penalty residual
+            pen = sum(max(0.0, c.depth - _MAX_PENETRATION_M / 2) for c in collisions(P))
+            out = np.append(out, w_pen * pen)
+        return out
+
     def geo_jac(u, w_pen):
         """Forward-difference Jacobian of the collision-free residuals, one batched FK."""
         h = np.where(u > 1.0 - 2 * _FD_STEP, -_FD_STEP, _FD_STEP)
-        R = geo_res(u[None, :] + np.vstack([np.zeros(len(u)), np.diag(h)]))
+        P, _ = poses(u[None, :] + np.vstack([np.zeros(len(u)), np.diag(h)]))
+        R = geo_res(P)
         return ((R[1:] - R[0]) / h[:, None]).T
 
-    def judge(u):
-        pt, nt, pf, nf, a, P = _geometry(kin, idx, lo, span, u, finger, rest)
-        L, at, af = _angles(pt, nt, pf, nf)
+    def judge(u) -> _Candidate:
+        P, A = poses(u[None, :])
+        Tt, Tf = P["thumb_tip"][0], P[f"{finger}_tip"][0]
+        L, at, af = _angles(Tt[:3, 3], Tt[:3, 0], Tf[:3, 3], Tf[:3, 0])
         worst = max(at, af) + 90.0 * abs(L - gap_m) / max(gap_m, 1e-3)  # a missed gap loses
-        hits = [c for c in hc.check({n: P[n] for n in hc.links})
-                if frozenset((c.link_a, c.link_b)) not in allowed and
-                c.depth > _MAX_PENETRATION_M]
-        return (worst, L, at, af, a, tuple((c.link_a, c.link_b, round(c.depth * 1e3, 2))
-                                           for c in hits))
+        hits = tuple((c.link_a, c.link_b, round(c.depth * 1e3, 2)) for c in collisions(P)
+                     if c.depth > _MAX_PENETRATION_M)
+        return _Candidate(worst, L, at, af, A[0], hits, u)
 
     starts = [np.asarray(w, float) for w in warm] + [rng.random(len(idx))
                                                       for _ in range(n_starts)]
     # every start without regard to collisions (cheap) ...
-    cands = []
-    for u0 in starts:
-        r = least_squares(res, u0, jac=geo_jac, bounds=(0.0, 1.0), args=(0.0,))
-        cands.append(judge(r.x) + (r.x,))
+    cands = [judge(least_squares(res, u0, jac=geo_jac, bounds=(0.0, 1.0), args=(0.0,)).x)
+             for u0 in starts]
     # ... then the best few that collide pushed out of collision from there
-    for c in sorted((c for c in cands if c[5]), key=lambda c: c[0])[:_N_REPAIR]:
-        r = least_squares(res, c[6], bounds=(0.0, 1.0), args=(_PEN_WEIGHT,))
-        cands.append(judge(r.x) + (r.x,))
-    free = [c for c in cands if not c[5]]
-    best = min(free, key=lambda c: c[0]) if free else None
-    best_any = min(cands, key=lambda c: c[0])
-    _, L, at, af, a, hits, u = best if best is not None else best_any
-    cone = float(np.degrees(np.arctan(mu)))
-    w = max(at, af)
-    return PinchResult(finger, round(gap_m * 1e3, 3), round(L * 1e3, 3), round(at, 2),
-                       round(af, 2), round(w, 2), round(cone - w, 2), not hits,
-                       {n: round(float(np.degrees(a[i])), 2) for i, n in
-                        enumerate(ACTUATOR_NAMES) if i in set(idx.tolist())}, hits,
-                       others), u
+    for c in sorted((c for c in cands if c.hits), key=lambda c: c.worst)[:_N_REPAIR]:
+        cands.append(judge(least_squares(res, c.u, bounds=(0.0, 1.0), args=(_PEN_WEIGHT,)).x))
+    free = [c for c in cands if not c.hits]
+    b = min(free or cands, key=lambda c: c.worst)
+    w = max(b.thumb_deg, b.finger_deg)
+    return PinchResult(finger, round(gap_m * 1e3, 3), round(b.gap_m * 1e3, 3),
+                       round(b.thumb_deg, 2), round(b.finger_deg, 2), round(w, 2),
+                       round(cone_deg - w, 2), not b.hits,
+                       {ACTUATOR_NAMES[i]: round(float(np.degrees(b.a[i])), 2) for i in idx},
+                       b.hits, others), b.u
 
 
 def pinch_opposition(kin, *, gaps_mm=DEFAULT_GAPS_MM, mu: float | None = None, seed: int = 0,
@@ -185,17 +186,18 @@ def pinch_opposition(kin, *, gaps_mm=DEFAULT_GAPS_MM, mu: float | None = None, s
         from dexgrasp.sim.world import WorldConfig
         mu = WorldConfig().friction
     hc = HandCollision(kin.spec)
+    cone = float(np.degrees(np.arctan(mu)))
     out = []
     for fi, f in enumerate(fingers):
         warm: dict[str, list] = {"open": [], "curled": []}   # solutions of the other gaps
         for gi, g in enumerate(gaps_mm):
             tries = []
             for k, others in enumerate(("open", "curled")):
-                pr, u = _solve(kin, hc, f, float(g) * 1e-3, float(mu),
+                pr, u = _solve(kin, hc, f, float(g) * 1e-3, cone,
                                np.random.default_rng([seed, fi, gi, k]), n_starts, others,
                                warm[others])
                 warm[others].append(u)
                 tries.append(pr)
             # collision-free first, then the larger margin
             out.append(max(tries, key=lambda t: (t.collision_free, t.margin_deg)))
-    return OppositionResult(float(mu), float(np.degrees(np.arctan(mu))), seed, tuple(out))
+    return OppositionResult(float(mu), cone, seed, tuple(out))

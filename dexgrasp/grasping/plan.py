@@ -354,6 +354,7 @@ class _Evaluator:
     def __init__(self, path: Path, protocol: str, kin=None):
         from dexgrasp.grasping.protocol import get_protocol
         from dexgrasp.kinematics import HandKinematics
+        from dexgrasp.library.posture import load_posture
         self.path = Path(path)
         self.text = self.path.read_text()
         self.data = yaml.safe_load(self.text)
@@ -364,7 +365,7 @@ class _Evaluator:
         self.trials: list[dict] = []
         self.seen: dict[Candidate, float] = {}
         self.results: dict = {}     # screened results by candidate
-        self.groups = ()
+        self.groups = load_posture(self.path).expected_contacts
         self.passed_result = None   # a screened pass: fail-fast changed nothing, so it is final
 
     def run(self, cand: Candidate, *, full: bool = False):
@@ -374,8 +375,7 @@ class _Evaluator:
         f.write_text(dump_posture_text(apply_candidate(self.data, cand)))
         posture = load_posture(f)
         res = check_posture(posture, self.proto if full else self.screen, kin=self.kin)
-        sc = score(res, posture.expected_contacts)
-        self.groups = posture.expected_contacts
+        sc = score(res, self.groups)
         if not full:
             self.seen[cand] = sc
             self.results[cand] = res
