@@ -256,6 +256,34 @@ def design_fit_linkage(seed, l_j_mm, spec, as_json):
         click.echo(f"{k:22s} {v if not isinstance(v, float) else f'{v:.6g}'}")
 
 
+
+@design.command("thumb-mount")
+@click.option("--seed", default=4, show_default=True, type=int)
+@click.option("--maxiter", default=12, show_default=True, type=click.IntRange(0, 1000),
+              help="Differential-evolution generations after the initial population.")
+@click.option("--popsize", default=10, show_default=True, type=click.IntRange(2, 100))
+@click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 64),
+              help="Processes (the result does not depend on them).")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def design_thumb_mount(seed, maxiter, popsize, workers, as_json):
+    """Search the thumb's CMC mount and abduction axis for pad-to-pad opposition (slow: about
+    20 min at the defaults on 2 workers). See dexgrasp.design.thumb_mount."""
+    from dexgrasp.design.thumb_mount import search_thumb_mount
+    log = None if as_json else (lambda m: click.echo(m, err=True))
+    res = search_thumb_mount(seed=seed, maxiter=maxiter, popsize=popsize, workers=workers,
+                             log=log)
+    if as_json:
+        click.echo(_dump(res))
+        return
+    m = res["mount"]
+    click.echo(f"thumb mount  xyz_mm {m['xyz_mm']}  rpy_deg {m['rpy_deg']}")
+    click.echo(f"cmc_abd_axis {res['cmc_abd_axis']}  (thumb base frame)")
+    click.echo(f"cost {res['cost']:.2f}; rest pose x_max {res['rest_x_max_mm']:.1f} mm, "
+               f"y_max {res['rest_y_max_mm']:.1f} mm")
+    for r in res["pinches"]:
+        click.echo(f"  {r['finger']:7s} gap {r['gap_mm']:5.1f} mm  "
+                   f"margin {r['margin_deg']:+6.1f} deg")
+
 def main(argv=None) -> int:
     """Console entry point; input errors -> one line on stderr and exit code 2."""
     try:

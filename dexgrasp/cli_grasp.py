@@ -28,17 +28,23 @@ __all__ = ["library_check"]
               type=click.Choice(["on", "off", "off-after-grasp"]),
               help="Motor supply (a negative control): on; off from the start; off from the "
                    "object's release.")
+@click.option("--spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to check with (default: the built-in hand; the library "
+                   "is written for it).")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def library_check(files, protocol, render, motors, as_json):
+def library_check(files, protocol, render, motors, spec, as_json):
     """Validate POSTURE_FILE... in simulation (collision check, contacts, disturbances)."""
     from pathlib import Path
 
     from dexgrasp.grasping.check import OBJECT_HEIGHT_M, check_posture
+    from dexgrasp.hand.spec import HandSpec
+    from dexgrasp.kinematics import HandKinematics
     from dexgrasp.library.posture import load_posture
     postures = [load_posture(f) for f in files]  # every file valid before any rollout
+    kin = HandKinematics(HandSpec.load(spec)) if spec else None
     out, failed = [], 0
     for f, post in zip(files, postures, strict=True):
-        res, r = check_posture(post, protocol, keep_open=True, motors=motors)
+        res, r = check_posture(post, protocol, keep_open=True, motors=motors, kin=kin)
         try:
             if render:
                 from dexgrasp.sim.camera import save_png, snapshot

@@ -142,3 +142,85 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
     for r in results:
         click.echo(f"{'PASS' if r.passed else 'FAIL'}  {Path(r.file).name}  {r.best.label()}")
     click.echo(f"{n}/{len(results)} pass after tuning")
+
+
+@plan_group.command("thumb")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--retarget-from", "src_spec", required=True,
+              type=click.Path(dir_okay=False, exists=True),
+              help="Hand description the files were written for.")
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to solve for (default: the built-in hand).")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--write", is_flag=True, help="Write the re-solved thumb into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_thumb(files, src_spec, dst_spec, seed, write, as_json):
+    """Re-solve the thumb of POSTURE_FILE... for another hand: every keyframe's thumb pad
+    lands where the --retarget-from hand put it (kinematic; python-fcl collisions).
+
+    Reports per file the worst keyframe's pad position error [mm], pad normal error [deg]
+    and thumb penetration into the hand [mm]. See dexgrasp.grasping.thumb."""
+    from dexgrasp.grasping.thumb import retarget_thumb
+    src = _kin(src_spec)
+    _resolve_files(files, dst_spec, write, as_json,
+                   lambda data, dst, hc: retarget_thumb(data, src, dst, hc, seed=seed),
+                   lambda fits: {"keyframes": [f._asdict() for f in fits]},
+                   lambda fits: (f"worst pad error {max(f.pos_err_mm for f in fits):.1f} mm, "
+                                 f"normal {max(f.normal_err_deg for f in fits):.1f} deg, "
+                                 f"penetration {max(f.penetration_mm for f in fits):.2f} mm"))
+
+
+@plan_group.command("pad")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to plan for (default: the built-in hand).")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--write", is_flag=True, help="Write the planned grasp into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_pad(files, dst_spec, seed, write, as_json):
+    """Plan the pad grasp of POSTURE_FILE... afresh: the contact digits and the object's
+    position solved together so every contact pad sits on the object's surface facing it
+    (kinematic; python-fcl collisions). Judge the result with `dexgrasp library check`.
+
+    Reports per file each contact digit's pad distance to the surface [mm], pad normal vs
+    the surface direction [deg] and the worst penetration [mm]. See dexgrasp.grasping.thumb."""
+    from dexgrasp.grasping.thumb import synthesize_pad_grasp
+    _resolve_files(files, dst_spec, write, as_json,
+                   lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed),
+                   lambda fit: fit._asdict(),
+                   lambda fit: (f"pads {dict(zip(fit.digits, fit.distance_mm, strict=True))} "
+                                f"mm, normals {dict(zip(fit.digits, fit.normal_deg, strict=True))}"
+                                f" deg, penetration {fit.penetration_mm:.2f} mm"))
+
+
+def _kin(spec_path):
+    from dexgrasp.hand.spec import HandSpec
+    from dexgrasp.kinematics import HandKinematics
+    return HandKinematics(HandSpec.load(spec_path) if spec_path else HandSpec.default())
+
+
+def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
+    """Load every file first (exit 2 on a bad one), re-solve each, report, optionally write."""
+    from pathlib import Path
+
+    import yaml
+
+    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.grasping.plan import _header, dump_posture_text
+    from dexgrasp.library.posture import load_posture
+    for f in files:
+        load_posture(f)
+    dst = _kin(dst_spec)
+    hc = HandCollision(dst.spec)
+    rows = []
+    for f in files:
+        text = Path(f).read_text()
+        new, fit = solve(yaml.safe_load(text), dst, hc)
+        rows.append({"file": f, **to_json(fit)})
+        if write:
+            Path(f).write_text(dump_posture_text(new, _header(text)))
+            load_posture(f)
+        if not as_json:
+            click.echo(f"{f}: {to_text(fit)}{'  (written)' if write else ''}")
+    if as_json:
+        click.echo(json.dumps(rows, indent=2))

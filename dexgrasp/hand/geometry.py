@@ -172,18 +172,43 @@ def link_inertials(spec) -> dict[str, tuple[float, np.ndarray, np.ndarray]]:
     return out
 
 
-def hand_dimensions(spec, q=None) -> dict[str, float]:
-    """Axis-aligned extent [m] of the posed link meshes in the palm frame: ``length`` (z),
-    ``width`` (y), ``depth`` (x). ``q`` (20,) joint angles [rad]; default zeros (flat hand).
-    Poses come from :class:`HandChain` (what ``HandKinematics.forward`` evaluates), which
-    skips deriving the joint limits."""
+def flat_joints(spec) -> np.ndarray:
+    """Joint angles (20,) [rad] of the hand laid flat, as the paper measures it: every joint
+    at zero except the thumb's CMC abduction, which takes whichever of its servo's centre and
+    two ends gives the thinnest hand (smallest palmar extent), where the thumb lies against
+    the palm (the centre for the built-in hand; the adducted end for a thumb whose rest pose
+    is at the end of its stroke, such as ``dexlink_opposed_thumb.yaml``)."""
+    from dexgrasp.hand.names import JOINT_NAMES
+    from dexgrasp.kinematics.planar_fourbar import PlanarFourBar
+
+    act = spec.actuator("thumb_abd")
+    four_bar = PlanarFourBar(**spec.planar_fourbar_thumb, sign=act.joint_sign)
+    j = JOINT_NAMES.index("thumb_cmc_abd")
+    best, best_depth = None, np.inf
+    for servo in (0.0, act.min, act.max):
+        q = np.zeros(len(JOINT_NAMES))
+        q[j] = float(four_bar.forward(servo))
+        depth = _extent(spec, q)[0]
+        if depth < best_depth - 1e-9:
+            best, best_depth = q, depth
+    return best
+
+
+def _extent(spec, q) -> np.ndarray:
+    """Axis-aligned extent (x, y, z) [m] of the link meshes posed at joint angles ``q``."""
     from dexgrasp.kinematics.chain import HandChain
 
-    q = np.zeros(20) if q is None else np.asarray(q, dtype=float)
     poses = HandChain(spec).forward(q)
-    pts = []
-    for name, mesh in link_visual_meshes(spec).items():
-        T = poses[name]
-        pts.append(np.asarray(mesh.vertices) @ T[:3, :3].T + T[:3, 3])
-    ext = np.ptp(np.vstack(pts), axis=0)
+    pts = [np.asarray(m.vertices) @ poses[n][:3, :3].T + poses[n][:3, 3]
+           for n, m in link_visual_meshes(spec).items()]
+    return np.ptp(np.vstack(pts), axis=0)
+
+
+def hand_dimensions(spec, q=None) -> dict[str, float]:
+    """Axis-aligned extent [m] of the posed link meshes in the palm frame: ``length`` (z),
+    ``width`` (y), ``depth`` (x). ``q`` (20,) joint angles [rad]; default :func:`flat_joints`
+    (the flat hand). Poses come from :class:`HandChain` (what ``HandKinematics.forward``
+    evaluates), which skips deriving the joint limits."""
+    q = flat_joints(spec) if q is None else np.asarray(q, dtype=float)
+    ext = _extent(spec, q)
     return {"length": float(ext[2]), "width": float(ext[1]), "depth": float(ext[0])}

@@ -1,0 +1,397 @@
+"""Re-solving a posture for another hand: thumb retargeting and pad-grasp synthesis.
+
+A posture commands the thumb's four actuators (``thumb_abd``, ``thumb_cmc``, ``thumb_mcp``,
+``thumb_ip``). What those commands *mean* depends on the hand description: change the thumb's
+mount or its CMC axis and the same numbers put the pad somewhere else. Two kinematic tools
+re-solve a posture (pure kinematics, python-fcl for collisions; the result is a raw posture
+mapping in file units that validates like any library file and is then judged in simulation):
+
+- :func:`retarget_thumb` keeps what the posture did with the thumb: for every keyframe it
+  solves the four actuators of the destination hand so that the thumb pad (the ``thumb_tip``
+  frame: origin on the pad surface, +x the pad normal, +z along the distal phalanx) and the
+  MCP joint land where the source hand put them, in the palm frame. Bounded least squares from
+  the previous keyframe's solution, the source values and seeded starts, then the best
+  colliding solutions pushed out of the palm and fingers with the fcl penetration as a penalty
+  (pairs the source keyframe itself presses together, as a squeeze does, are let be).
+  Residual weights: 1 per 5 mm of pad position, 1 per 20 mm of MCP position, 1 per unit of
+  ``1 - cos`` of the pad normal and of the distal direction.
+- :func:`synthesize_pad_grasp` plans a pad grasp afresh: the contact digits' actuators and the
+  object's position in the palm frame together (its orientation relative to the palm kept, so
+  the grasp keeps its type), every contact pad ``standoff_mm`` outside the object's collision
+  surface with its normal towards the nearest surface point, every hand link out of the
+  object and the moved digits out of each other (fcl penalty). The pregrasp opens the contact
+  digits' flexion, more (x1.8, x2.6) and along other approach directions until the approach
+  and the closing sweep clear the object; the squeeze closes past the grasp.
+
+Frames: palm frame for hand quantities, object frame for the object (``hand_pose`` gives the
+palm in the object frame); actuator values in degrees in files, radians inside.
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import NamedTuple
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from dexgrasp.hand.names import ACTUATOR_NAMES
+
+__all__ = ["THUMB_ACTS", "retarget_thumb", "ThumbFit", "PadFit", "synthesize_pad_grasp"]
+
+THUMB_ACTS = ("thumb_abd", "thumb_cmc", "thumb_mcp", "thumb_ip")
+_IDX = np.array([ACTUATOR_NAMES.index(n) for n in THUMB_ACTS])
+_THUMB_LINKS = ("thumb_metacarpal", "thumb_proximal", "thumb_distal")
+_FD = 1e-6
+_PEN_W = 300.0           # residual per metre of penetration beyond the allowance
+_ALLOW_M = 0.5e-3        # penetration let through (PyBullet margins; the validator allows 1 mm)
+_N_STARTS = 6
+_N_REPAIR = 3
+
+
+class ThumbFit(NamedTuple):
+    """One keyframe's solution: actuators [deg], pad position error [mm], pad normal error
+    [deg], worst remaining penetration of a thumb link [mm]."""
+
+    actuators_deg: dict
+    pos_err_mm: float
+    normal_err_deg: float
+    penetration_mm: float
+
+
+def _norm_bounds(kin):
+    lo, hi = kin.actuator_limits.lo[_IDX], kin.actuator_limits.hi[_IDX]
+    return lo, hi - lo
+
+
+def _thumb_pairs(hc, extra_allowed=()):
+    allowed = {frozenset(p) for p in extra_allowed}
+    return [(a, b) for a, b in hc.pairs if (a in _THUMB_LINKS) != (b in _THUMB_LINKS)
+            and frozenset((a, b)) not in allowed]
+
+
+class _Solver:
+    """Bounded least squares over the thumb's four normalised actuators, the rest fixed."""
+
+    def __init__(self, kin, hc, base_rad, targets, *, skip=()):
+        self.kin, self.hc = kin, hc
+        self.base = np.asarray(base_rad, float)
+        self.lo, self.span = _norm_bounds(kin)
+        self.targets = targets      # callable(P) -> residual rows (n, k)
+        self.pairs = _thumb_pairs(hc, skip)
+
+    def actuators(self, U):
+        A = np.broadcast_to(self.base, (len(U), 16)).copy()
+        A[:, _IDX] = self.lo + self.span * np.clip(U, 0.0, 1.0)
+        return A
+
+    def poses(self, U):
+        return self.kin.forward(self.kin.actuators_to_joints(self.actuators(U), check=False))
+
+    def penetration(self, P, k=0) -> float:
+        poses = {n: P[n][k] for n in self.hc.links}
+        return sum(max(0.0, c.depth - _ALLOW_M) for c in self.hc.check(poses, pairs=self.pairs))
+
+    def _res(self, u, w_pen):
+        P = self.poses(u[None, :])
+        r = self.targets(P)[0]
+        if w_pen:
+            r = np.append(r, w_pen * self.penetration(P))
+        return r
+
+    def _jac(self, u, w_pen):
+        h = np.where(u > 1.0 - 2 * _FD, -_FD, _FD)
+        P = self.poses(u[None, :] + np.vstack([np.zeros(len(u)), np.diag(h)]))
+        R = self.targets(P)
+        return ((R[1:] - R[0]) / h[:, None]).T
+
+    def solve(self, starts):
+        cands = []
+        for u0 in starts:
+            u = least_squares(self._res, np.clip(u0, 0, 1), jac=self._jac, bounds=(0.0, 1.0),
+                              args=(0.0,), max_nfev=200).x
+            cands.append(self._judge(u))
+        for c in sorted((c for c in cands if c[1] > 0), key=lambda c: c[0])[:_N_REPAIR]:
+            u = least_squares(self._res, c[2], bounds=(0.0, 1.0), args=(_PEN_W,),
+                              max_nfev=100).x
+            cands.append(self._judge(u))
+        free = [c for c in cands if c[1] <= 0]
+        return min(free or cands, key=lambda c: (c[1], c[0]) if not free else c[0])
+
+    def _judge(self, u):
+        P = self.poses(u[None, :])
+        cost = float(np.sum(self.targets(P)[0] ** 2))
+        return cost, self.penetration(P), u
+
+    def degrees(self, u) -> dict:
+        a = self.lo + self.span * np.clip(u, 0, 1)
+        return {n: round(float(np.degrees(v)), 2) for n, v in zip(THUMB_ACTS, a, strict=True)}
+
+    def normalised(self, a_deg: dict) -> np.ndarray:
+        a = np.radians([a_deg[n] for n in THUMB_ACTS])
+        return np.clip((a - self.lo) / self.span, 0.0, 1.0)
+
+
+def _pad_rows(P, p, n, z, p_mcp, *, w_pos=1 / 5e-3, w_mcp=1 / 20e-3, w_n=1.0, w_z=1.0):
+    Tt, Tp = P["thumb_tip"], P["thumb_proximal"]
+    rows = [(Tt[:, :3, 3] - p) * w_pos]
+    if p_mcp is not None:
+        rows.append((Tp[:, :3, 3] - p_mcp) * w_mcp)
+    rows.append((1.0 - Tt[:, :3, 0] @ n)[:, None] * w_n)
+    if z is not None:
+        rows.append((1.0 - Tt[:, :3, 2] @ z)[:, None] * w_z)
+    return np.concatenate(rows, axis=1)
+
+
+def _fit(sol, P_or_none, p, n):
+    P = sol.poses(P_or_none[None, :])
+    Tt = P["thumb_tip"][0]
+    err = float(np.linalg.norm(Tt[:3, 3] - p) * 1e3)
+    ang = float(np.degrees(np.arccos(np.clip(Tt[:3, 0] @ n, -1.0, 1.0))))
+    return err, ang, float(sol.penetration(P) * 1e3)
+
+
+def retarget_thumb(data: dict, src_kin, dst_kin, hc=None, *, seed: int = 0):
+    """``data`` (raw posture mapping, file units) with its thumb commands re-solved for
+    ``dst_kin`` so that the thumb pad, its normal, the distal direction and the MCP joint land
+    where ``src_kin`` put them (module docstring). Returns ``(new data, [ThumbFit per
+    keyframe])``; every keyframe then names all four thumb actuators."""
+    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.grasping.plan import effective_actuators
+    hc = hc or HandCollision(dst_kin.spec)
+    src_hc = HandCollision(src_kin.spec)
+    rng = np.random.default_rng(seed)
+    out = copy.deepcopy(data)
+    fits, prev = [], None
+    for kf, eff in zip(out["keyframes"], effective_actuators(data["keyframes"]), strict=True):
+        a_src = np.radians([eff[n] for n in ACTUATOR_NAMES])
+        P0 = src_kin.forward_actuators(a_src)
+        Tt, Tp = P0["thumb_tip"], P0["thumb_proximal"]
+        p, n, z, pm = Tt[:3, 3], Tt[:3, 0], Tt[:3, 2], Tp[:3, 3]
+        # a thumb link the source keyframe already presses into a finger (a squeeze command
+        # drives past contact) may do so here too
+        skip = [(c.link_a, c.link_b) for c in src_hc.check(
+            {k: P0[k] for k in src_hc.links}, pairs=_thumb_pairs(src_hc)) if c.depth > _ALLOW_M]
+        sol = _Solver(dst_kin, hc, a_src,
+                      lambda P, p=p, n=n, z=z, pm=pm: _pad_rows(P, p, n, z, pm), skip=skip)
+        starts = ([prev] if prev is not None else []) + [sol.normalised(eff)] + \
+            [rng.random(4) for _ in range(_N_STARTS)]
+        _, _, u = sol.solve(starts)
+        prev = u
+        deg = sol.degrees(u)
+        kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
+                                  if k not in THUMB_ACTS}, **deg}
+        fits.append(ThumbFit(deg, *_fit(sol, u, p, n)))
+    return out, fits
+
+
+# ---- pad grasp synthesis ---------------------------------------------------------------------
+_DIGIT_ACTS = {"thumb": THUMB_ACTS,
+               **{f: (f"{f}_abd", f"{f}_mcp", f"{f}_pip")
+                  for f in ("index", "middle", "ring", "little")}}
+_FLEXION = {"thumb": THUMB_ACTS[1:],
+            **{f: (f"{f}_mcp", f"{f}_pip") for f in ("index", "middle", "ring", "little")}}
+_POS_SCALE_M = 0.05      # the object's position enters the search in units of 5 cm
+_NORMAL_W = 3.0          # residual weight of (1 - cos) of a pad normal, against 2 mm of distance
+
+
+class PadFit(NamedTuple):
+    """A synthesised pad grasp: per contact digit the pad's distance to the object surface
+    [mm] and the angle between the pad normal and the direction to the nearest surface point
+    [deg]; the worst hand-object and hand-hand penetration [mm]."""
+
+    digits: tuple
+    distance_mm: tuple
+    normal_deg: tuple
+    penetration_mm: float
+
+
+def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
+                         open_deg: float = 25.0, squeeze_deg: float = 12.0, seed: int = 0,
+                         n_starts: int = 12):
+    """``data`` with a new pad grasp: the contact digits' actuators and the object's position
+    in the palm frame solved together (its orientation relative to the palm kept), so that
+    every contact digit's pad (``{digit}_tip``: origin on the pad, +x its normal) lies
+    ``standoff_mm`` outside the object's collision surface, its normal pointing at the
+    nearest surface point; hand links kept out of the object and out of each other (python-fcl
+    penalty). Bounded least squares from the posture as it is and ``n_starts`` seeded starts.
+    The grasp keyframe takes the solution, the pregrasp opens the contact digits' flexion by
+    ``open_deg``, the squeeze closes it by ``squeeze_deg`` past the grasp. Returns ``(new
+    data, PadFit)``."""
+    import fcl
+
+    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.grasping.adapt import _link_distance, _parts
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    from dexgrasp.kinematics.chain import transform
+    from dexgrasp.library.posture import actuator_limits_deg
+    hc = hc or HandCollision(kin.spec)
+    lim = actuator_limits_deg()
+    rng = np.random.default_rng(seed)
+    kfs = data["keyframes"]
+    eff = effective_actuators(kfs)
+    gi, si = last_stage(kfs, "grasp"), last_stage(kfs, "squeeze")
+    digits = tuple(d for d in _DIGIT_ACTS if any(ln.split("_")[0] == d
+                                                 for g in data["expected_contacts"]
+                                                 for ln in g["links"]))
+    if "thumb" not in digits or len(digits) < 2:
+        raise ValueError("a pad grasp needs the thumb and at least one finger in "
+                         "expected_contacts")
+    names = [a for d in digits for a in _DIGIT_ACTS[d]]
+    idx = np.array([ACTUATOR_NAMES.index(a) for a in names])
+    lo, hi = kin.actuator_limits.lo[idx], kin.actuator_limits.hi[idx]
+    span = hi - lo
+    hp = data["hand_pose"]
+    T_op = transform(np.asarray(hp["position_mm"], float) * 1e-3,
+                     np.radians(hp.get("rpy_deg", [0, 0, 0])))
+    T_po0 = np.linalg.inv(T_op)
+    R_po = T_po0[:3, :3]
+    _, objs = _parts(data["object"])
+    probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
+    base = np.radians([eff[gi][n] for n in ACTUATOR_NAMES])
+    links = list(hc.links)          # every link, the curled fingers too, stays out
+    pairs = [(a, b) for a, b in hc.pairs if a.split("_")[0] in digits
+             or b.split("_")[0] in digits]      # the pairs the solved actuators move
+
+    def unpack(x):
+        A = base.copy()
+        A[idx] = lo + span * np.clip(x[:len(idx)], 0, 1)
+        t = x[len(idx):] * _POS_SCALE_M
+        return A, t
+
+    def surface(p_obj):
+        """(signed distance [m], unit direction to the nearest surface point) of a point in
+        the object frame."""
+        probe.setTranslation(p_obj)
+        best = (np.inf, None)
+        for o in objs:
+            req = fcl.DistanceRequest(enable_nearest_points=True, enable_signed_distance=True)
+            res = fcl.DistanceResult()
+            dist = float(fcl.distance(probe, o, req, res))
+            if dist < best[0]:
+                q = np.asarray(res.nearest_points[1])
+                v = q - p_obj
+                n = float(np.linalg.norm(v))
+                best = (dist, v / n if n > 1e-9 else None)
+        return best
+
+    def pads(A, t):
+        P = kin.forward(kin.actuators_to_joints(A, check=False))
+        out = []
+        for d in digits:
+            T = P[f"{d}_tip"]
+            p_obj = R_po.T @ (T[:3, 3] - t)
+            out.append((p_obj, R_po.T @ T[:3, 0]))
+        return P, out
+
+    def residual(x, w_pen=0.0):
+        A, t = unpack(x)
+        P, pp = pads(A, t)
+        r = []
+        for p_obj, n_obj in pp:
+            dist, u = surface(p_obj)
+            r.append((dist - standoff_mm * 1e-3) / 2e-3)
+            r.append(_NORMAL_W * (1.0 - (n_obj @ u if u is not None and dist > 0 else -1.0)))
+        if w_pen:
+            r.append(w_pen * penetration(P, t))
+        return np.array(r)
+
+    def penetration(P, t):
+        T_ob = np.eye(4)
+        T_ob[:3, :3], T_ob[:3, 3] = R_po.T, -R_po.T @ t      # palm frame -> object frame
+        pen = sum(max(0.0, -_link_distance(hc, ln, T_ob @ P[ln], objs) - _ALLOW_M)
+                  for ln in links)
+        pen += sum(max(0.0, c.depth - _ALLOW_M) for c in
+                   hc.check({n: P[n] for n in hc.links}, pairs=pairs))
+        return pen
+
+    def judge(x):
+        A, t = unpack(x)
+        P, pp = pads(A, t)
+        ds, ns = [], []
+        for p_obj, n_obj in pp:
+            dist, u = surface(p_obj)
+            ds.append(round(dist * 1e3, 2))
+            ns.append(round(float(np.degrees(np.arccos(np.clip(n_obj @ u, -1, 1))))
+                            if u is not None else 180.0, 1))
+        pen = penetration(P, t)
+        cost = float(np.sum(residual(x) ** 2))
+        return cost, pen, x, ds, ns
+
+    x0 = np.concatenate([np.clip((base[idx] - lo) / span, 0, 1), T_po0[:3, 3] / _POS_SCALE_M])
+    starts = [x0] + [np.concatenate([rng.random(len(idx)),
+                                     T_po0[:3, 3] / _POS_SCALE_M + rng.normal(0, 0.3, 3)])
+                     for _ in range(n_starts)]
+    bounds = (np.concatenate([np.zeros(len(idx)), np.full(3, -10.0)]),
+              np.concatenate([np.ones(len(idx)), np.full(3, 10.0)]))
+    cands = []
+    for s0 in starts:
+        x = least_squares(residual, s0, bounds=bounds, diff_step=1e-4, max_nfev=300).x
+        cands.append(judge(x))
+    for c in sorted(cands, key=lambda c: c[0])[:2 * _N_REPAIR]:
+        if c[1] > 0:
+            x = least_squares(residual, c[2], bounds=bounds, diff_step=1e-4, max_nfev=200,
+                              args=(_PEN_W,)).x
+            cands.append(judge(x))
+    free = [c for c in cands if c[1] <= 0]
+    cost, pen, x, ds, ns = (min(free, key=lambda c: c[0]) if free else
+                            min(cands, key=lambda c: (c[1], c[0])))
+    A, t = unpack(x)
+    grasp = {n: round(float(np.degrees(A[ACTUATOR_NAMES.index(n)])), 2) for n in names}
+
+    T_po = np.eye(4)
+    T_po[:3, :3], T_po[:3, 3] = R_po, t
+    T_new = np.linalg.inv(T_po)
+    flex = {a for d in digits for a in _FLEXION[d]}
+
+    def build(open_by, offset_mm):
+        out = copy.deepcopy(data)
+        out["hand_pose"] = {"position_mm": [round(float(v) * 1e3, 2) for v in T_new[:3, 3]],
+                            "rpy_deg": list(hp.get("rpy_deg", [0.0, 0.0, 0.0]))}
+        out.setdefault("approach", {})["offset_mm"] = [float(v) for v in offset_mm]
+        for i, kf in enumerate(out["keyframes"]):
+            vals = {}
+            for n in names:
+                v = grasp[n]
+                if n in flex and i < gi:
+                    v = v - open_by
+                elif n in flex and i >= si:
+                    v = v + squeeze_deg
+                vals[n] = round(float(np.clip(v, *lim[n])), 2)
+            kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
+                                      if k not in vals}, **vals}
+        return out
+
+    def sweep_clearance(d) -> float:
+        """Least hand-object distance [m] along the approach (pregrasp shape, palm from the
+        approach offset to the hand pose) and the closing (pregrasp to 80% of the grasp)."""
+        e = effective_actuators(d["keyframes"])
+        a_pre = np.radians([e[0][n] for n in ACTUATOR_NAMES])
+        a_g = np.radians([e[gi][n] for n in ACTUATOR_NAMES])
+        off = np.asarray(d["approach"]["offset_mm"], float) * 1e-3
+        worst = np.inf
+        for s_ in np.linspace(0.0, 1.0, 6):
+            T_ob = T_new @ transform(off * (1.0 - s_))
+            P = kin.forward(kin.actuators_to_joints(a_pre, check=False))
+            worst = min(worst, min(_link_distance(hc, ln, T_ob @ P[ln], objs)
+                                   for ln in hc.links))
+        for s_ in np.linspace(0.0, 0.8, 5):
+            P = kin.forward(kin.actuators_to_joints(a_pre + s_ * (a_g - a_pre), check=False))
+            worst = min(worst, min(_link_distance(hc, ln, T_new @ P[ln], objs)
+                                   for ln in hc.links))
+        return worst
+
+    offsets = [list(data.get("approach", {}).get("offset_mm", [-40.0, 0.0, 0.0])),
+               [0.0, 0.0, -40.0], [-30.0, 0.0, -30.0], [-40.0, 0.0, 20.0]]
+    best_d, best_c = None, -np.inf
+    for open_by in (open_deg, 1.8 * open_deg, 2.6 * open_deg):
+        for off in offsets:
+            d = build(open_by, off)
+            c = sweep_clearance(d)
+            if c > best_c:
+                best_d, best_c = d, c
+            if c > 0.5e-3:
+                break
+        if best_c > 0.5e-3:
+            break
+    return best_d, PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2))
