@@ -206,6 +206,7 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
     import yaml
 
     from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.errors import InputError
     from dexgrasp.grasping.plan import _header, dump_posture_text
     from dexgrasp.library.posture import load_posture
     for f in files:
@@ -215,7 +216,10 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
     rows = []
     for f in files:
         text = Path(f).read_text()
-        new, fit = solve(yaml.safe_load(text), dst, hc)
+        try:
+            new, fit = solve(yaml.safe_load(text), dst, hc)
+        except ValueError as exc:          # e.g. no thumb and finger to plan a pad grasp for
+            raise InputError(f"{f}: {exc}") from None
         rows.append({"file": f, **to_json(fit)})
         if write:
             Path(f).write_text(dump_posture_text(new, _header(text)))

@@ -122,3 +122,12 @@ def test_cli_retarget_json_and_write(tmp_path):
 def test_cli_needs_the_source_hand():
     r = CliRunner().invoke(cli, ["plan", "thumb", str(TRIPOD)])
     assert r.exit_code == 2 and "--retarget-from" in r.output
+
+
+def test_cli_pad_refuses_a_grasp_without_thumb_and_finger():
+    """#15 Fixed Hook has no thumb contact: a clear one-line error, exit 2, file unchanged."""
+    from dexgrasp.cli import main
+    hook = TRIPOD.parent / "15_fixed_hook.yaml"
+    before = hook.read_text()
+    assert main(["plan", "pad", str(hook), "--write"]) == 2
+    assert hook.read_text() == before

@@ -116,7 +116,9 @@ class _Solver:
                               max_nfev=100).x
             cands.append(self._judge(u))
         free = [c for c in cands if c[1] <= 0]
-        return min(free or cands, key=lambda c: (c[1], c[0]) if not free else c[0])
+        if free:                                    # the best collision-free one, else the
+            return min(free, key=lambda c: c[0])    # least penetrating
+        return min(cands, key=lambda c: (c[1], c[0]))
 
     def _judge(self, u):
         P = self.poses(u[None, :])
@@ -132,15 +134,13 @@ class _Solver:
         return np.clip((a - self.lo) / self.span, 0.0, 1.0)
 
 
-def _pad_rows(P, p, n, z, p_mcp, *, w_pos=1 / 5e-3, w_mcp=1 / 20e-3, w_n=1.0, w_z=1.0):
+def _pad_rows(P, p, n, z, p_mcp):
+    """Residuals (k, 10) of batched poses ``P`` against a thumb pad point ``p``, pad normal
+    ``n``, distal direction ``z`` and MCP point ``p_mcp`` (weights: module docstring)."""
     Tt, Tp = P["thumb_tip"], P["thumb_proximal"]
-    rows = [(Tt[:, :3, 3] - p) * w_pos]
-    if p_mcp is not None:
-        rows.append((Tp[:, :3, 3] - p_mcp) * w_mcp)
-    rows.append((1.0 - Tt[:, :3, 0] @ n)[:, None] * w_n)
-    if z is not None:
-        rows.append((1.0 - Tt[:, :3, 2] @ z)[:, None] * w_z)
-    return np.concatenate(rows, axis=1)
+    return np.concatenate([(Tt[:, :3, 3] - p) / 5e-3, (Tp[:, :3, 3] - p_mcp) / 20e-3,
+                           (1.0 - Tt[:, :3, 0] @ n)[:, None],
+                           (1.0 - Tt[:, :3, 2] @ z)[:, None]], axis=1)
 
 
 def _fit(sol, P_or_none, p, n):
@@ -383,15 +383,25 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
 
     offsets = [list(data.get("approach", {}).get("offset_mm", [-40.0, 0.0, 0.0])),
                [0.0, 0.0, -40.0], [-30.0, 0.0, -30.0], [-40.0, 0.0, 20.0]]
-    best_d, best_c = None, -np.inf
+    best_d, best_c, best_how = None, -np.inf, None
     for open_by in (open_deg, 1.8 * open_deg, 2.6 * open_deg):
         for off in offsets:
             d = build(open_by, off)
             c = sweep_clearance(d)
             if c > best_c:
-                best_d, best_c = d, c
+                best_d, best_c, best_how = d, c, (open_by, off)
             if c > 0.5e-3:
                 break
         if best_c > 0.5e-3:
             break
-    return best_d, PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2))
+    fit = PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2))
+    feix = data.get("feix", {})
+    best_d["notes"] = (
+        f"Feix #{feix.get('id')} {feix.get('name')}: pad grasp planned by `dexgrasp plan pad` "
+        f"(seed {seed}; kinematic, python-fcl): pads {dict(zip(digits, ds, strict=True))} mm "
+        f"from the object's surface (target {standoff_mm:g}), pad normals "
+        f"{dict(zip(digits, ns, strict=True))} deg off the direction to it, worst penetration "
+        f"{fit.penetration_mm:g} mm; pregrasp opened {best_how[0]:g} deg, approach offset "
+        f"{best_how[1]} mm (least sweep clearance {best_c * 1e3:.1f} mm), squeeze "
+        f"{squeeze_deg:g} deg past the grasp.")
+    return best_d, fit

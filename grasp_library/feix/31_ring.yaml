@@ -1,22 +1,24 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #31 Ring: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #31 Ring: pad grasp planned by `dexgrasp plan pad` (kinematic),
+# then checked in simulation. Frames and units: grasp_library/README.md.
 feix: {id: 31, name: Ring, category: power, opposition: pad, virtual_fingers: "2", thumb: abducted}
 object: prim_ring
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-40, -150, 20]
-  rpy_deg: [-90, 0, 0]
+  position_mm: [-51.35, -123.8, 22.1]
+  rpy_deg: [-90.0, 0.0, 0.0]
 approach:
-  offset_mm: [-40, 0, 0]
+  offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 5, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 6.2, thumb_mcp: 0.6, thumb_ip: 0.3, index_mcp: 5.8, index_pip: 17.3}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 10.2, thumb_mcp: 4.6, thumb_ip: 4.3, index_mcp: 9.8, index_pip: 21.3}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 50.88, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -11.52, index_mcp: 0.0, index_pip: 17.35}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.88, thumb_cmc: 3.17, thumb_mcp: 2.08, thumb_ip: 2.05, index_abd: -11.52, index_mcp: 20.87, index_pip: 42.35}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 50.88, thumb_cmc: 15.17, thumb_mcp: 14.08, thumb_ip: 14.05, index_abd: -11.52, index_mcp: 32.87, index_pip: 54.35}}
 expected_contacts:
   - {vf: 1, links: [thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
 notes: >-
-  Ring: the 40 mm ring held between the thumb and the curled index finger (VF2 2), the other
-  fingers curled away. Kinematic search: links within 1 mm of the object at the grasp
-  keyframe: index_distal, index_middle, thumb_distal.
+  Feix #31 Ring: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic, python-fcl):
+  pads {'thumb': 1.24, 'index': 1.01} mm from the object's surface (target 1), pad normals
+  {'thumb': 34.8, 'index': 11.7} deg off the direction to it, worst penetration 0 mm; pregrasp
+  opened 25 deg, approach offset [-40, 0, 0] mm (least sweep clearance 0.6 mm), squeeze 12 deg
+  past the grasp.
