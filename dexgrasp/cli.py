@@ -256,7 +256,6 @@ def design_fit_linkage(seed, l_j_mm, spec, as_json):
         click.echo(f"{k:22s} {v if not isinstance(v, float) else f'{v:.6g}'}")
 
 
-
 @design.command("thumb-mount")
 @click.option("--seed", default=4, show_default=True, type=int)
 @click.option("--maxiter", default=12, show_default=True, type=click.IntRange(0, 1000),
@@ -283,6 +282,7 @@ def design_thumb_mount(seed, maxiter, popsize, workers, as_json):
     for r in res["pinches"]:
         click.echo(f"  {r['finger']:7s} gap {r['gap_mm']:5.1f} mm  "
                    f"margin {r['margin_deg']:+6.1f} deg")
+
 
 def main(argv=None) -> int:
     """Console entry point; input errors -> one line on stderr and exit code 2."""
