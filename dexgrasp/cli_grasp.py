@@ -36,12 +36,11 @@ def library_check(files, protocol, render, motors, spec, as_json):
     """Validate POSTURE_FILE... in simulation (collision check, contacts, disturbances)."""
     from pathlib import Path
 
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
     from dexgrasp.grasping.check import OBJECT_HEIGHT_M, check_posture
-    from dexgrasp.hand.spec import HandSpec
-    from dexgrasp.kinematics import HandKinematics
     from dexgrasp.library.posture import load_posture
     postures = [load_posture(f) for f in files]  # every file valid before any rollout
-    kin = HandKinematics(HandSpec.load(spec)) if spec else None
+    kin = kinematics_from_config({"hand": {"spec": spec}}) if spec else None
     out, failed = [], 0
     for f, post in zip(files, postures, strict=True):
         res, r = check_posture(post, protocol, keep_open=True, motors=motors, kin=kin)

@@ -194,9 +194,8 @@ def plan_pad(files, dst_spec, seed, write, as_json):
 
 
 def _kin(spec_path):
-    from dexgrasp.hand.spec import HandSpec
-    from dexgrasp.kinematics import HandKinematics
-    return HandKinematics(HandSpec.load(spec_path) if spec_path else HandSpec.default())
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    return kinematics_from_config({"hand": {"spec": spec_path}})
 
 
 def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
@@ -205,14 +204,14 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
 
     import yaml
 
-    from dexgrasp.collision.self_collision import HandCollision
     from dexgrasp.errors import InputError
+    from dexgrasp.grasping.check import _hand_collision
     from dexgrasp.grasping.plan import _header, dump_posture_text
     from dexgrasp.library.posture import load_posture
     for f in files:
         load_posture(f)
     dst = _kin(dst_spec)
-    hc = HandCollision(dst.spec)
+    hc = _hand_collision(dst.spec)
     rows = []
     for f in files:
         text = Path(f).read_text()

@@ -156,10 +156,10 @@ def retarget_thumb(data: dict, src_kin, dst_kin, hc=None, *, seed: int = 0):
     ``dst_kin`` so that the thumb pad, its normal, the distal direction and the MCP joint land
     where ``src_kin`` put them (module docstring). Returns ``(new data, [ThumbFit per
     keyframe])``; every keyframe then names all four thumb actuators."""
-    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.grasping.check import _hand_collision
     from dexgrasp.grasping.plan import effective_actuators
-    hc = hc or HandCollision(dst_kin.spec)
-    src_hc = HandCollision(src_kin.spec)
+    hc = hc or _hand_collision(dst_kin.spec)
+    src_hc = _hand_collision(src_kin.spec)
     rng = np.random.default_rng(seed)
     out = copy.deepcopy(data)
     fits, prev = [], None
@@ -220,12 +220,12 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     data, PadFit)``."""
     import fcl
 
-    from dexgrasp.collision.self_collision import HandCollision
     from dexgrasp.grasping.adapt import _link_distance, _parts
+    from dexgrasp.grasping.check import _hand_collision
     from dexgrasp.grasping.plan import effective_actuators, last_stage
     from dexgrasp.kinematics.chain import transform
     from dexgrasp.library.posture import actuator_limits_deg
-    hc = hc or HandCollision(kin.spec)
+    hc = hc or _hand_collision(kin.spec)
     lim = actuator_limits_deg()
     rng = np.random.default_rng(seed)
     kfs = data["keyframes"]
@@ -284,14 +284,23 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
             out.append((p_obj, R_po.T @ T[:3, 0]))
         return P, out
 
-    def residual(x, w_pen=0.0):
+    def terms(x):
+        """Poses, object position and per contact digit (surface distance [m], direction to
+        the nearest surface point, pad normal) in the object frame."""
         A, t = unpack(x)
         P, pp = pads(A, t)
+        return P, t, [(*surface(p_obj), n_obj) for p_obj, n_obj in pp]
+
+    def rows(tm):
         r = []
-        for p_obj, n_obj in pp:
-            dist, u = surface(p_obj)
+        for dist, u, n_obj in tm:
             r.append((dist - standoff_mm * 1e-3) / 2e-3)
             r.append(_NORMAL_W * (1.0 - (n_obj @ u if u is not None and dist > 0 else -1.0)))
+        return r
+
+    def residual(x, w_pen=0.0):
+        P, t, tm = terms(x)
+        r = rows(tm)
         if w_pen:
             r.append(w_pen * penetration(P, t))
         return np.array(r)
@@ -306,17 +315,12 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         return pen
 
     def judge(x):
-        A, t = unpack(x)
-        P, pp = pads(A, t)
-        ds, ns = [], []
-        for p_obj, n_obj in pp:
-            dist, u = surface(p_obj)
-            ds.append(round(dist * 1e3, 2))
-            ns.append(round(float(np.degrees(np.arccos(np.clip(n_obj @ u, -1, 1))))
-                            if u is not None else 180.0, 1))
-        pen = penetration(P, t)
-        cost = float(np.sum(residual(x) ** 2))
-        return cost, pen, x, ds, ns
+        P, t, tm = terms(x)
+        ds = [round(dist * 1e3, 2) for dist, _, _ in tm]
+        ns = [round(float(np.degrees(np.arccos(np.clip(n_obj @ u, -1, 1)))), 1)
+              if u is not None else 180.0 for _, u, n_obj in tm]
+        cost = float(np.sum(np.square(rows(tm))))
+        return cost, penetration(P, t), x, ds, ns
 
     x0 = np.concatenate([np.clip((base[idx] - lo) / span, 0, 1), T_po0[:3, 3] / _POS_SCALE_M])
     starts = [x0] + [np.concatenate([rng.random(len(idx)),
@@ -370,9 +374,9 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         a_g = np.radians([e[gi][n] for n in ACTUATOR_NAMES])
         off = np.asarray(d["approach"]["offset_mm"], float) * 1e-3
         worst = np.inf
+        P = kin.forward(kin.actuators_to_joints(a_pre, check=False))
         for s_ in np.linspace(0.0, 1.0, 6):
             T_ob = T_new @ transform(off * (1.0 - s_))
-            P = kin.forward(kin.actuators_to_joints(a_pre, check=False))
             worst = min(worst, min(_link_distance(hc, ln, T_ob @ P[ln], objs)
                                    for ln in hc.links))
         for s_ in np.linspace(0.0, 0.8, 5):
