@@ -30,8 +30,10 @@ def plan_group():
               help="Write the best candidate back into each file (only if it improves it).")
 @click.option("--log", "log_path", type=click.Path(dir_okay=False), default=None,
               help="Write every screened candidate of every posture here (JSON lines).")
+@click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to tune for (default: the built-in hand).")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_tune(files, protocol, budget, seed, workers, write, log_path, as_json):
+def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, as_json):
     """Search squeeze, finger spread and palm offset of POSTURE_FILE... until it passes.
 
     Exit 0 when every posture passes the full protocol after tuning, 1 otherwise."""
@@ -41,7 +43,7 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, as_json):
         load_posture(f)  # every file valid before any rollout
     log = None if as_json else (lambda m: click.echo(m, err=True))
     results = tune_many(list(files), protocol=protocol, budget=budget, seed=seed,
-                        write=write, workers=workers, log=log)
+                        write=write, workers=workers, log=log, spec=spec)
     if log_path:
         save_log(results, log_path)
     if as_json:
@@ -183,14 +185,19 @@ def plan_pad(files, dst_spec, seed, write, as_json):
     (kinematic; python-fcl collisions). Judge the result with `dexgrasp library check`.
 
     Reports per file each contact digit's pad distance to the surface [mm], pad normal vs
-    the surface direction [deg] and the worst penetration [mm]. See dexgrasp.grasping.thumb."""
+    the surface direction [deg], the worst penetration [mm] and the opposition gap (0 when
+    the pads can push against each other to a zero net force, 1 when they all push the same
+    way). The search starts from the hand's best pad-to-pad pinches at the object's size
+    (`dexgrasp hand opposition`), the other fingers open or curled as those have them, and
+    from seeded random starts. See dexgrasp.grasping.thumb."""
     from dexgrasp.grasping.thumb import synthesize_pad_grasp
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed),
                    lambda fit: fit._asdict(),
                    lambda fit: (f"pads {dict(zip(fit.digits, fit.distance_mm, strict=True))} "
                                 f"mm, normals {dict(zip(fit.digits, fit.normal_deg, strict=True))}"
-                                f" deg, penetration {fit.penetration_mm:.2f} mm"))
+                                f" deg, penetration {fit.penetration_mm:.2f} mm, opposition gap "
+                                f"{fit.opposition_gap:.2f}"))
 
 
 def _kin(spec_path):

@@ -303,3 +303,63 @@ def test_cli_schema_writes_the_schema(tmp_path, capsys):
     assert json.loads(out.read_text()) == posture_json_schema()
     assert main(["library", "schema"]) == 0
     assert json.loads(capsys.readouterr().out)["title"] == "dexgrasp grasp-library posture"
+
+
+# ---- the opposed-thumb variant's library -----------------------------------------------------
+OPPOSED = LIB.parent / "feix_opposed_thumb"
+OPPOSED_FILES = sorted(OPPOSED.glob("*.yaml"))
+
+
+def test_opposed_thumb_library_holds_feix_types_that_validate():
+    """grasp_library/feix_opposed_thumb: files named and attributed like their grasp_library/
+    feix counterparts (same type, object and expected contacts), valid by the same schema."""
+    import yaml
+    assert OPPOSED_FILES
+    for p in OPPOSED_FILES:
+        assert validate_file(p) == [], p.name
+        mine, base = yaml.safe_load(p.read_text()), yaml.safe_load((LIB / p.name).read_text())
+        for key in ("feix", "object", "expected_contacts"):
+            assert mine[key] == base[key], (p.name, key)
+        assert p.read_text().splitlines()[0] == SCHEMA_COMMENT, p.name
+
+
+def test_opposed_thumb_experiment_names_its_hand_and_library():
+    from pathlib import Path
+
+    from dexgrasp.experiments.schema import load_config
+    root = Path(__file__).parents[1]
+    cfg = load_config(root / "experiments" / "feix_opposed_thumb.yaml")
+    assert Path(cfg["hand"]["spec"]).resolve() == (
+        root / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml").resolve()
+    assert (root / cfg["params"]["library"]).resolve() == OPPOSED.resolve()
+
+
+def test_grasp_set_trials_run_on_the_experiments_hand_and_world(monkeypatch, tmp_path):
+    """A grasp_set trial checks its posture with the experiment's hand (hand.spec), world
+    overrides and supply voltage, not the built-in defaults: the opposed-thumb experiment
+    would otherwise judge its postures with a thumb they were not written for."""
+    from pathlib import Path
+
+    import dexgrasp.grasping.check as check
+    from dexgrasp.experiments import TrialSpec
+    from dexgrasp.experiments.kinds import grasp_set
+    from dexgrasp.experiments.schema import load_config
+    root = Path(__file__).parents[1]
+    cfg = load_config(root / "experiments" / "feix_opposed_thumb.yaml")
+    cfg["world"] = {"overrides": {"friction": 0.4}}
+    cfg["hand"]["supply_voltage"] = 7.4
+    seen = {}
+
+    class Stop(Exception):
+        pass
+
+    def fake(posture, protocol, **kw):
+        seen.update(kw)
+        raise Stop
+    monkeypatch.setattr(check, "check_posture", fake)
+    trial = TrialSpec(trial_id="07", params={"file": str(OPPOSED / "07_prismatic_3_finger.yaml")})
+    with pytest.raises(Stop):
+        grasp_set.run_trial(cfg, trial, 0, tmp_path)
+    assert Path(seen["kin"].spec.path).name == "dexlink_opposed_thumb.yaml"
+    assert seen["world_config"].friction == pytest.approx(0.4)
+    assert seen["supply_voltage"] == 7.4

@@ -239,3 +239,26 @@ def test_short_digits_and_push_offset_read_the_screened_result():
                          release_net_force_palm_n=[1.0, 0.0, 0.0])
     ev.results = {Candidate(): weak}
     assert _push_offset_mm(ev, Candidate()) is None       # below the 2 N threshold
+
+
+@pytest.mark.parametrize("spec", [None, "opposed"])
+def test_centring_puts_the_object_at_the_pads_of_the_hand_it_is_given(spec):
+    """Candidate(centre=True) shifts the palm so the object's origin lands on the centroid of
+    the contact digits' pads, computed with the hand passed in (the opposed-thumb file puts
+    the thumb pad elsewhere, so the shift differs between the hands)."""
+    from pathlib import Path
+
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    path = None if spec is None else str(Path(__file__).parents[1] / "dexgrasp" / "hand" /
+                                         "data" / "dexlink_opposed_thumb.yaml")
+    kin = kinematics_from_config({"hand": {"spec": path}} if path else {})
+    data = yaml.safe_load((LIB / "14_tripod.yaml").read_text())
+    out = apply_candidate(data, Candidate(centre=True), kin)
+    g = effective_actuators(out["keyframes"])[last_stage(out["keyframes"], "grasp")]
+    fk = kin.forward_actuators(np.radians([g[n] for n in ACTUATOR_NAMES]))
+    pads = np.mean([fk[f"{d}_tip"][:3, 3] for d in ("thumb", "index", "middle")], axis=0)
+    hp = out["hand_pose"]
+    T = transform(np.asarray(hp["position_mm"]) * 1e-3, np.radians(hp["rpy_deg"]))
+    # the object's origin in the palm frame; positions are written to 0.01 mm
+    assert np.linalg.norm(np.linalg.inv(T)[:3, 3] - pads) < 2e-5

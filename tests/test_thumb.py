@@ -99,6 +99,40 @@ def test_synthesized_pad_grasp_puts_the_pads_on_the_surface(kin):
     assert dist[0] * 1e3 == pytest.approx(fit.distance_mm[1], abs=0.25)
 
 
+def test_opposition_gap_is_zero_exactly_when_the_normals_can_cancel():
+    """_opposition: distance from the origin to the convex hull of unit normals. Two opposed
+    normals, or three at 120 deg in a plane, can push to a zero net force (gap 0); normals in
+    one half-space cannot, and the gap is the hull's distance from the origin (for two unit
+    normals at angle 2a about an axis: cos a)."""
+    from dexgrasp.grasping.thumb import _opposition
+    ex = np.array([1.0, 0.0, 0.0])
+    assert _opposition([ex, -ex]) == pytest.approx(0.0, abs=1e-9)
+    tri = [np.array([np.cos(t), np.sin(t), 0.0]) for t in np.radians([0, 120, 240])]
+    assert _opposition(tri) == pytest.approx(0.0, abs=1e-9)
+    assert _opposition([ex, ex]) == pytest.approx(1.0)
+    for half in (10.0, 45.0, 80.0):
+        a = np.radians(half)
+        pair = [np.array([np.cos(a), np.sin(a), 0.0]), np.array([np.cos(a), -np.sin(a), 0.0])]
+        assert _opposition(pair) == pytest.approx(np.cos(a), abs=1e-6)
+    assert _opposition([ex]) == 1.0
+
+
+def test_others_base_opens_or_curls_only_the_fingers_out_of_the_grasp(kin):
+    from dexgrasp.grasping.thumb import _others_base
+    base = np.full(16, 0.3)
+    digits = ("thumb", "index")
+    assert np.array_equal(_others_base(kin, base, digits, "posture"), base)
+    for mode in ("open", "curled"):
+        A = _others_base(kin, base, digits, mode)
+        for i, n in enumerate(ACTUATOR_NAMES):
+            if n.startswith(("thumb_", "index_")):
+                assert A[i] == 0.3
+            elif mode == "curled" and n.endswith(("_mcp", "_pip")):
+                assert A[i] == kin.actuator_limits.hi[i]
+            else:
+                assert A[i] == 0.0
+
+
 def _palm_in_object(data):
     from dexgrasp.kinematics.chain import transform
     hp = data["hand_pose"]
@@ -131,3 +165,51 @@ def test_cli_pad_refuses_a_grasp_without_thumb_and_finger():
     before = hook.read_text()
     assert main(["plan", "pad", str(hook), "--write"]) == 2
     assert hook.read_text() == before
+
+
+def test_a_posture_ported_to_the_opposed_thumb_passes_there_and_not_on_the_built_in_hand():
+    """grasp_library/feix_opposed_thumb/07 (ported by plan thumb, plan pad, plan tune --spec):
+    the same actuator commands hold the cylinder with the thumb they were planned for and
+    lose it with the built-in thumb, which lies elsewhere (a negative control of the port)."""
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.check import check_posture
+    from dexgrasp.library.posture import load_posture
+    root = Path(__file__).parents[1]
+    post = load_posture(root / "grasp_library" / "feix_opposed_thumb" /
+                        "07_prismatic_3_finger.yaml")
+    opposed = kinematics_from_config({"hand": {"spec": str(
+        root / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml")}})
+    res = check_posture(post, "dexgrasp", kin=opposed)
+    assert res.passed, res.reasons
+    assert check_posture(post, "dexgrasp", kin=HandKinematics.default()).passed is False
+
+
+@pytest.mark.parametrize("obj", ["prim_sphere_40", "prim_cylinder_prismatic"])
+def test_surface_distance_matches_trimesh_inside_and_outside(obj):
+    """_surface_distance (the pad-to-surface term of plan pad): its signed distance agrees with
+    trimesh's exact point-to-mesh distance for seeded points inside and outside the object
+    (negative inside), and the direction it returns points from the point to the surface.
+    Inside points are where FCL's own signed distance aborted the process (libccd EPA)."""
+    import fcl
+    import trimesh
+
+    from dexgrasp.grasping.adapt import _parts
+    from dexgrasp.grasping.thumb import _face_planes, _surface_distance
+    meshes, objs = _parts(obj)
+    faces = _face_planes(meshes)
+    probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
+    whole = trimesh.util.concatenate(meshes)
+    lo, hi = whole.bounds
+    rng = np.random.default_rng(3)
+    pts = lo - 0.01 + rng.random((60, 3)) * (hi - lo + 0.02)
+    truth = -trimesh.proximity.signed_distance(whole, pts)     # trimesh: positive inside
+    inside = 0
+    for p, t in zip(pts, truth, strict=True):
+        d, u = _surface_distance(p, objs, faces, probe)
+        if abs(t) < 2e-4:
+            continue                                  # the probe's radius at the surface
+        inside += t < 0
+        assert d == pytest.approx(t - (1e-4 if t > 0 else 0.0), abs=2e-5)   # probe radius
+        q = p + abs(d) * u if t < 0 else p + (d + 1e-4) * u
+        assert abs(trimesh.proximity.signed_distance(whole, [q])[0]) < 5e-5
+    assert inside >= 5

@@ -157,10 +157,14 @@ def _penetration_mm(r, obj_name, body) -> tuple[float, list]:
 
 
 def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
-                  world_config=None, keep_open: bool = False, motors: str = "on"):
+                  world_config=None, keep_open: bool = False, motors: str = "on",
+                  supply_voltage: float | None = None):
     """Validate ``posture`` (a :class:`dexgrasp.library.posture.Posture`). Never raises on a
     physics failure: the result says why it failed. With ``keep_open`` the rollout is returned
     too (for rendering) and the caller closes it.
+
+    ``kin`` is the hand (default: the built-in one), ``world_config`` the world before the
+    protocol's overrides, ``supply_voltage`` [V] the motor supply (default: the hand spec's).
 
     ``motors`` switches the hand's motor supply (all 16 channels; the virtual arm is not a
     motor of the hand), a negative control of the validator:
@@ -199,7 +203,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
     T_w_palm = T_w_obj @ posture.hand_pose_T_object_palm
     T_start = T_w_palm.copy()
     T_start[:3, 3] = T_w_palm[:3, :3] @ posture.approach_offset + T_w_palm[:3, 3]
-    r = Rollout(kin, world_config=cfg, base_pose=T_start, fixed_base=False, record_hz=100.0)
+    r = Rollout(kin, world_config=cfg, base_pose=T_start, fixed_base=False, record_hz=100.0,
+                supply_voltage=supply_voltage)
     if not proto.gravity:
         p.setGravity(0, 0, 0, physicsClientId=r.cid)
     try:

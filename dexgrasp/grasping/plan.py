@@ -153,13 +153,14 @@ def _closing_dirs(data) -> dict[str, float]:
     return out
 
 
-def apply_candidate(data: dict, cand: Candidate) -> dict:
-    """A copy of the raw posture mapping (file units) with ``cand`` applied."""
+def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
+    """A copy of the raw posture mapping (file units) with ``cand`` applied; ``kin`` (default
+    the built-in hand) places the pads for the centring."""
     from dexgrasp.library.posture import actuator_limits_deg
     out = copy.deepcopy(data)
     offset = np.asarray(cand.offset_mm, float)
     if cand.centre:
-        offset = offset + _centring_mm(out, cand)
+        offset = offset + _centring_mm(out, cand, kin)
     if np.any(offset):
         hp = out["hand_pose"]
         R = _rpy_matrix(hp.get("rpy_deg", [0, 0, 0]))
@@ -215,7 +216,7 @@ def _met(group, forces) -> float:
         0.5 * min(1.0, len(digits) / group.min_digits)
 
 
-def _centring_mm(data, cand) -> np.ndarray:
+def _centring_mm(data, cand, kin=None) -> np.ndarray:
     """The palm shift [mm, palm frame] that puts the object's origin at the centroid of the
     fingertip pads (``{digit}_tip``) of the digits in ``expected_contacts``, at the grasp
     keyframe with ``cand``'s abduction and thumb changes (pinch-point placement)."""
@@ -223,7 +224,7 @@ def _centring_mm(data, cand) -> np.ndarray:
     tmp = apply_candidate(data, replace(cand, centre=False, offset_mm=(0.0, 0.0, 0.0),
                                         squeeze_deg=None))
     g = effective_actuators(tmp["keyframes"])[last_stage(tmp["keyframes"], "grasp")]
-    fk = _default_kin().forward_actuators(np.radians([g[n] for n in ACTUATOR_NAMES]))
+    fk = (kin or _default_kin()).forward_actuators(np.radians([g[n] for n in ACTUATOR_NAMES]))
     digits = sorted({ln.split("_")[0] for grp in data["expected_contacts"]
                      for ln in grp["links"]} - {"palm"})
     if not digits:
@@ -372,7 +373,7 @@ class _Evaluator:
         from dexgrasp.grasping.check import check_posture
         from dexgrasp.library.posture import load_posture
         f = self.tmp / self.path.name
-        f.write_text(dump_posture_text(apply_candidate(self.data, cand)))
+        f.write_text(dump_posture_text(apply_candidate(self.data, cand, self.kin)))
         posture = load_posture(f)
         res = check_posture(posture, self.proto if full else self.screen, kin=self.kin)
         sc = score(res, self.groups)
@@ -387,9 +388,14 @@ class _Evaluator:
 
 
 def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: int = 0,
-                 write: bool = False, log=None, kin=None) -> TuneResult:
+                 write: bool = False, log=None, kin=None, spec: str | None = None
+                 ) -> TuneResult:
     """Search ``path``'s squeeze and palm offset (module docstring); with ``write`` the best
-    candidate is written back to ``path`` (only when it beats the file as it is)."""
+    candidate is written back to ``path`` (only when it beats the file as it is). ``spec``: a
+    hand description file to tune for (default the built-in hand; ``kin`` overrides it)."""
+    if kin is None and spec is not None:
+        from dexgrasp.experiments.kinds.common import kinematics_from_config
+        kin = kinematics_from_config({"hand": {"spec": str(spec)}})
     ev = _Evaluator(path, protocol, kin)
     rng = np.random.default_rng(seed)
     best, best_s = Candidate(), -np.inf
@@ -462,8 +468,9 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     base = next((t for t in ev.trials if t["candidate"] == Candidate().label()), None)
     improved = best != Candidate() and (base is None or best_s > base["score"])
     if write and improved:
-        data = apply_candidate(ev.data, best)
-        note = (f" Tuned by `dexgrasp plan tune` (protocol {protocol}, seed {seed}, "
+        data = apply_candidate(ev.data, best, ev.kin)
+        hand = "" if spec is None else f", hand {spec}"
+        note = (f" Tuned by `dexgrasp plan tune` (protocol {protocol}, seed {seed}{hand}, "
                 f"{len(ev.seen)} screened rollouts): {best.label()}; full-protocol result "
                 f"{'PASS' if res.passed else 'FAIL'}"
                 f"{'' if res.passed else ': ' + '; '.join(res.reasons)[:300]}.")
@@ -475,15 +482,16 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
 
 
 def tune_many(paths, *, protocol="dexgrasp", budget=16, seed=0, write=False, workers=1,
-              log=None) -> list[TuneResult]:
+              log=None, spec=None) -> list[TuneResult]:
     """:func:`tune_posture` over ``paths``, ``workers`` processes (results in input order)."""
     if workers <= 1 or len(paths) <= 1:
         return [tune_posture(p, protocol=protocol, budget=budget, seed=seed, write=write,
-                             log=log) for p in paths]
+                             log=log, spec=spec) for p in paths]
     from concurrent.futures import ProcessPoolExecutor
     with ProcessPoolExecutor(max_workers=workers) as ex:
         futs = [ex.submit(tune_posture, p, protocol=protocol, budget=budget, seed=seed,
-                          write=write, log=_stderr if log else None) for p in paths]
+                          write=write, log=_stderr if log else None, spec=spec)
+                for p in paths]
         out = []
         for p, f in zip(paths, futs, strict=True):
             r = f.result()

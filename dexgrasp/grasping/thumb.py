@@ -19,9 +19,15 @@ mapping in file units that validates like any library file and is then judged in
   object's position in the palm frame together (its orientation relative to the palm kept, so
   the grasp keeps its type), every contact pad ``standoff_mm`` outside the object's collision
   surface with its normal towards the nearest surface point, every hand link out of the
-  object and the moved digits out of each other (fcl penalty). The pregrasp opens the contact
-  digits' flexion, more (x1.8, x2.6) and along other approach directions until the approach
-  and the closing sweep clear the object; the squeeze closes past the grasp.
+  object and the moved digits out of each other (fcl penalty). The search starts from the
+  hand's best pad-to-pad pinches at the object's size (:mod:`dexgrasp.analysis.opposition`;
+  the thumb and one finger solved first, then one more finger at a time, the fingers out of
+  the grasp open or curled as that pinch has them), from the posture and from seeded random
+  starts; among the collision-free solutions the pick also weighs the opposition gap
+  (:func:`_opposition`), so pads that all push the object the same way lose to pads that
+  squeeze it. The pregrasp opens the contact digits' flexion, more (x1.8, x2.6) and along
+  other approach directions until the approach and the closing sweep clear the object; the
+  squeeze closes past the grasp.
 
 Frames: palm frame for hand quantities, object frame for the object (``hand_pose`` gives the
 palm in the object frame); actuator values in degrees in files, radians inside.
@@ -193,17 +199,137 @@ _FLEXION = {"thumb": THUMB_ACTS[1:],
             **{f: (f"{f}_mcp", f"{f}_pip") for f in ("index", "middle", "ring", "little")}}
 _POS_SCALE_M = 0.05      # the object's position enters the search in units of 5 cm
 _NORMAL_W = 3.0          # residual weight of (1 - cos) of a pad normal, against 2 mm of distance
+#: weight of the opposition gap (_opposition) in the cost that picks among the solutions (not in
+#: the residual: where a hand cannot oppose, pulling towards it only drives links into collision)
+_OPPOSE_W = 3.0
+
+
+def _opposition(U) -> float:
+    """Distance from the origin to the convex hull of the unit contact normals ``U`` (k x 3):
+    0 when some non-negative push along them sums to zero (the pads squeeze against each
+    other), up to 1 when they all point the same way (they push the object off together)."""
+    from scipy.optimize import nnls
+    U = np.asarray(U, float).reshape(-1, 3)
+    if len(U) < 2:
+        return 1.0
+    big = 30.0
+    lam, _ = nnls(np.vstack([U.T, np.full((1, len(U)), big)]), np.r_[0.0, 0.0, 0.0, big])
+    return float(np.linalg.norm(U.T @ (lam / lam.sum())))   # weights summing to 1 exactly
 
 
 class PadFit(NamedTuple):
     """A synthesised pad grasp: per contact digit the pad's distance to the object surface
     [mm] and the angle between the pad normal and the direction to the nearest surface point
-    [deg]; the worst hand-object and hand-hand penetration [mm]."""
+    [deg]; the worst hand-object and hand-hand penetration [mm]; the opposition gap of the
+    directions from the pads to the surface (:func:`_opposition`: 0 when pushes along them can
+    cancel, up to 1 when they all push the object the same way)."""
 
     digits: tuple
     distance_mm: tuple
     normal_deg: tuple
     penetration_mm: float
+    opposition_gap: float = 1.0
+
+
+def _face_planes(meshes) -> list:
+    """Per convex mesh: its outward unit face normals and a point on each face (degenerate
+    faces, which have no normal, left out)."""
+    out = []
+    for m in meshes:
+        fn = np.asarray(m.face_normals)
+        ok = np.linalg.norm(fn, axis=1) > 0.5
+        out.append((fn[ok], np.asarray(m.triangles[:, 0])[ok]))
+    return out
+
+
+def _surface_distance(p_obj, objs, faces, probe):
+    """(signed distance [m], unit direction from ``p_obj`` to the nearest surface point) of a
+    point to the union of convex parts ``objs`` (FCL objects at the identity, with
+    ``faces`` = :func:`_face_planes` of their meshes); ``probe`` is a tiny FCL sphere.
+
+    Inside a part the distance is the nearest face plane's (exact for a convex polytope: the
+    largest ball about an interior point touches the boundary on its nearest face plane) and
+    computed here rather than by FCL's signed distance, whose EPA aborts the whole process on
+    some point-in-polytope queries (libccd "origin is outside of the polytope"). Outside,
+    plain GJK distance and its nearest point; within the probe's radius of the surface, 0."""
+    import fcl
+    p_obj = np.asarray(p_obj, float)
+    probe.setTranslation(p_obj)
+    best = (np.inf, None)
+    for o, (fn, fp) in zip(objs, faces, strict=True):
+        h = np.einsum("ij,ij->i", fn, p_obj - fp)       # signed distances to the face planes
+        k = int(np.argmax(h))
+        if h[k] <= 0.0:                                   # inside this part
+            if h[k] < best[0]:
+                best = (float(h[k]), fn[k] / np.linalg.norm(fn[k]))
+            continue
+        res = fcl.DistanceResult()
+        dist = float(fcl.distance(probe, o, fcl.DistanceRequest(enable_nearest_points=True),
+                                  res))
+        if dist <= 0.0:     # within the probe's radius of the surface (or, for a part FCL
+            d0 = min(float(h[k]), 0.0)   # holds as a mesh, inside it): on the surface
+            if d0 < best[0]:
+                best = (d0, -fn[k] / np.linalg.norm(fn[k]))
+        elif dist < best[0]:
+            v = np.asarray(res.nearest_points[1]) - p_obj
+            n = float(np.linalg.norm(v))
+            best = (dist, v / n if n > 1e-9 else None)
+    return best
+
+
+def _pinch_starts(kin, obj: str, digits, base, idx, lo, span, standoff_mm, seed) -> list:
+    """Starts from the hand's best pad-to-pad pinches (:func:`dexgrasp.analysis.opposition.
+    pinch_opposition`) as wide as the object's middle bounding-box extent plus twice the
+    standoff (and as its least, for a thin object, which a pinch may hold across): for
+    each contact finger, its own pinch's thumb with every contact finger at its own pinch, the
+    other fingers as that pinch has them (open or curled) and the object's origin halfway
+    between that thumb pad and that finger pad: ``[(x, others, finger), ...]``. A random
+    start seldom finds the opposed pinch (its basin is narrow); these put the search in it."""
+    from dexgrasp.analysis.opposition import pinch_opposition
+    from dexgrasp.objects.catalog import load_catalog
+    fingers = tuple(d for d in digits if d != "thumb")
+    ext = sorted(load_catalog()[obj].extents_m)
+    sizes = [ext[1]] if ext[0] > 0.8 * ext[1] else [ext[0], ext[1]]   # a thin object: both
+    out = []
+    for size in sizes:
+        gap = size * 1e3 + 2.0 * standoff_mm
+        pinch = {pr.finger: pr for pr in pinch_opposition(kin, gaps_mm=(gap,), seed=seed,
+                                                           fingers=fingers, n_starts=8).pinches}
+        out += _pinch_seeds(kin, pinch, fingers, digits, base, idx, lo, span)
+    return out
+
+
+def _pinch_seeds(kin, pinch, fingers, digits, base, idx, lo, span) -> list:
+    out = []
+    for lead in fingers:
+        others = pinch[lead].others
+        A = _others_base(kin, base, digits, others)
+        for f in fingers:
+            for n in _DIGIT_ACTS[f]:
+                A[ACTUATOR_NAMES.index(n)] = np.radians(pinch[f].actuators_deg[n])
+        for n in THUMB_ACTS:
+            A[ACTUATOR_NAMES.index(n)] = np.radians(pinch[lead].actuators_deg[n])
+        P = kin.forward(kin.actuators_to_joints(A, check=False))
+        mid = 0.5 * (P["thumb_tip"][:3, 3] + P[f"{lead}_tip"][:3, 3])
+        out.append((np.concatenate([np.clip((A[idx] - lo) / span, 0, 1),
+                                    mid / _POS_SCALE_M]), others, lead))
+    return out
+
+
+def _others_base(kin, base, digits, others: str) -> np.ndarray:
+    """``base`` [rad] with the fingers not in ``digits`` as the posture has them
+    (``"posture"``), open (every actuator 0) or curled (MCP and PIP at their upper limits,
+    abduction 0), as :mod:`dexgrasp.analysis.opposition` poses them."""
+    A = np.array(base, float)
+    if others == "posture":
+        return A
+    for i, n in enumerate(ACTUATOR_NAMES):
+        d = n.split("_")[0]
+        if d in digits or d == "thumb":
+            continue
+        A[i] = kin.actuator_limits.hi[i] if others == "curled" and n.endswith(
+            ("_mcp", "_pip")) else 0.0
+    return A
 
 
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
@@ -214,10 +340,13 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     every contact digit's pad (``{digit}_tip``: origin on the pad, +x its normal) lies
     ``standoff_mm`` outside the object's collision surface, its normal pointing at the
     nearest surface point; hand links kept out of the object and out of each other (python-fcl
-    penalty). Bounded least squares from the posture as it is and ``n_starts`` seeded starts.
-    The grasp keyframe takes the solution, the pregrasp opens the contact digits' flexion by
-    ``open_deg``, the squeeze closes it by ``squeeze_deg`` past the grasp. Returns ``(new
-    data, PadFit)``."""
+    penalty). Bounded least squares from the hand's best pinches at the object's size (thumb
+    and lead finger first, then each further finger alone; module docstring), the posture as
+    it is and ``n_starts`` seeded starts; the collision-free solution of least cost (residual
+    plus the weighted opposition gap) wins. The grasp keyframe takes the solution, the
+    pregrasp opens the contact digits' flexion by ``open_deg``, the squeeze closes it by
+    ``squeeze_deg`` past the grasp; fingers out of the grasp that the solution opened or
+    curled are written so in every keyframe. Returns ``(new data, PadFit)``."""
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
@@ -246,34 +375,24 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                      np.radians(hp.get("rpy_deg", [0, 0, 0])))
     T_po0 = np.linalg.inv(T_op)
     R_po = T_po0[:3, :3]
-    _, objs = _parts(data["object"])
+    meshes, objs = _parts(data["object"])
     probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
+    faces = _face_planes(meshes)
     base = np.radians([eff[gi][n] for n in ACTUATOR_NAMES])
     links = list(hc.links)          # every link, the curled fingers too, stays out
     pairs = [(a, b) for a, b in hc.pairs if a.split("_")[0] in digits
              or b.split("_")[0] in digits]      # the pairs the solved actuators move
 
+    cur = {"base": base, "others": "posture"}   # the non-contact fingers of the current solve
+
     def unpack(x):
-        A = base.copy()
+        A = cur["base"].copy()
         A[idx] = lo + span * np.clip(x[:len(idx)], 0, 1)
         t = x[len(idx):] * _POS_SCALE_M
         return A, t
 
     def surface(p_obj):
-        """(signed distance [m], unit direction to the nearest surface point) of a point in
-        the object frame."""
-        probe.setTranslation(p_obj)
-        best = (np.inf, None)
-        for o in objs:
-            req = fcl.DistanceRequest(enable_nearest_points=True, enable_signed_distance=True)
-            res = fcl.DistanceResult()
-            dist = float(fcl.distance(probe, o, req, res))
-            if dist < best[0]:
-                q = np.asarray(res.nearest_points[1])
-                v = q - p_obj
-                n = float(np.linalg.norm(v))
-                best = (dist, v / n if n > 1e-9 else None)
-        return best
+        return _surface_distance(p_obj, objs, faces, probe)
 
     def pads(A, t):
         P = kin.forward(kin.actuators_to_joints(A, check=False))
@@ -291,16 +410,18 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         P, pp = pads(A, t)
         return P, t, [(*surface(p_obj), n_obj) for p_obj, n_obj in pp]
 
-    def rows(tm):
+    def rows(tm, keep=None):
         r = []
-        for dist, u, n_obj in tm:
-            r.append((dist - standoff_mm * 1e-3) / 2e-3)
-            r.append(_NORMAL_W * (1.0 - (n_obj @ u if u is not None and dist > 0 else -1.0)))
+        for d, (dist, u, n_obj) in zip(digits, tm, strict=True):
+            if keep is None or d in keep:
+                r.append((dist - standoff_mm * 1e-3) / 2e-3)
+                r.append(_NORMAL_W * (1.0 - (n_obj @ u if u is not None and dist > 0
+                                             else -1.0)))
         return r
 
-    def residual(x, w_pen=0.0):
+    def residual(x, w_pen=0.0, keep=None):
         P, t, tm = terms(x)
-        r = rows(tm)
+        r = rows(tm, keep)
         if w_pen:
             r.append(w_pen * penetration(P, t))
         return np.array(r)
@@ -319,30 +440,71 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         ds = [round(dist * 1e3, 2) for dist, _, _ in tm]
         ns = [round(float(np.degrees(np.arccos(np.clip(n_obj @ u, -1, 1)))), 1)
               if u is not None else 180.0 for _, u, n_obj in tm]
-        cost = float(np.sum(np.square(rows(tm))))
-        return cost, penetration(P, t), x, ds, ns
+        gap = _opposition([u if u is not None else -n_obj for _, u, n_obj in tm])
+        cost = float(np.sum(np.square(rows(tm)))) + (_OPPOSE_W * gap) ** 2
+        return cost, penetration(P, t), x, ds, ns, cur["others"], gap
 
     x0 = np.concatenate([np.clip((base[idx] - lo) / span, 0, 1), T_po0[:3, 3] / _POS_SCALE_M])
-    starts = [x0] + [np.concatenate([rng.random(len(idx)),
-                                     T_po0[:3, 3] / _POS_SCALE_M + rng.normal(0, 0.3, 3)])
-                     for _ in range(n_starts)]
+    starts = [(s0, "posture", None) for s0 in [x0] + [
+        np.concatenate([rng.random(len(idx)), T_po0[:3, 3] / _POS_SCALE_M + rng.normal(0, 0.3, 3)])
+        for _ in range(n_starts)]]
+    starts = _pinch_starts(kin, data["object"], digits, base, idx, lo, span, standoff_mm,
+                           seed) + starts
     bounds = (np.concatenate([np.zeros(len(idx)), np.full(3, -10.0)]),
               np.concatenate([np.ones(len(idx)), np.full(3, 10.0)]))
+
+    def pose_others(others):
+        cur["base"], cur["others"] = _others_base(kin, base, digits, others), others
+
+    def add_finger(x, f, keep):
+        """``x`` with finger ``f``'s actuators re-solved alone (the rest held) so its pad
+        meets the object too: from where ``x`` has it and from the posture's own values."""
+        slots = [i for i, n in enumerate(names) if n in _DIGIT_ACTS[f]]
+        best = None
+        for z0 in (x[slots], x0[slots]):
+            def sub(z):
+                y = x.copy()
+                y[slots] = z
+                return residual(y, _PEN_W, keep)
+            z = least_squares(sub, z0, bounds=(0.0, 1.0), diff_step=1e-4, max_nfev=100).x
+            c = float(np.sum(np.square(sub(z))))
+            if best is None or c < best[0]:
+                best = (c, z)
+        y = x.copy()
+        y[slots] = best[1]
+        return y
+
     cands = []
-    for s0 in starts:
-        x = least_squares(residual, s0, bounds=bounds, diff_step=1e-4, max_nfev=300).x
+    for s0, others, lead in starts:
+        pose_others(others)
+        if lead is None or len(digits) == 2:
+            x = least_squares(residual, s0, bounds=bounds, diff_step=1e-4, max_nfev=300).x
+        else:   # the thumb and the lead finger's pinch first, then one more finger at a time
+            keep = ["thumb", lead]
+            x = least_squares(residual, s0, bounds=bounds, diff_step=1e-4, max_nfev=300,
+                              args=(_PEN_W, tuple(keep))).x
+            for f in digits:
+                if f not in keep:
+                    keep.append(f)
+                    x = add_finger(x, f, tuple(keep))
         cands.append(judge(x))
     for c in sorted(cands, key=lambda c: c[0])[:2 * _N_REPAIR]:
         if c[1] > 0:
+            pose_others(c[5])
             x = least_squares(residual, c[2], bounds=bounds, diff_step=1e-4, max_nfev=200,
                               args=(_PEN_W,)).x
             cands.append(judge(x))
     free = [c for c in cands if c[1] <= 0]
-    cost, pen, x, ds, ns = (min(free, key=lambda c: c[0]) if free else
-                            min(cands, key=lambda c: (c[1], c[0])))
+    cost, pen, x, ds, ns, others, gap = (min(free, key=lambda c: c[0]) if free else
+                                         min(cands, key=lambda c: (c[1], c[0])))
+    pose_others(others)
     A, t = unpack(x)
     grasp = {n: round(float(np.degrees(A[ACTUATOR_NAMES.index(n)])), 2) for n in names}
 
+    # fingers out of the grasp, open or curled as the solution has them, in every keyframe
+    rest = {} if others == "posture" else {
+        n: round(float(np.degrees(A[i])), 2) for i, n in enumerate(ACTUATOR_NAMES)
+        if n.split("_")[0] not in digits and n.split("_")[0] != "thumb"}
     T_po = np.eye(4)
     T_po[:3, :3], T_po[:3, 3] = R_po, t
     T_new = np.linalg.inv(T_po)
@@ -362,6 +524,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                 elif n in flex and i >= si:
                     v = v + squeeze_deg
                 vals[n] = round(float(np.clip(v, *lim[n])), 2)
+            vals.update(rest)
             kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
                                       if k not in vals}, **vals}
         return out
@@ -398,14 +561,16 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                 break
         if best_c > 0.5e-3:
             break
-    fit = PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2))
+    fit = PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2), round(gap, 3))
     feix = data.get("feix", {})
     best_d["notes"] = (
         f"Feix #{feix.get('id')} {feix.get('name')}: pad grasp planned by `dexgrasp plan pad` "
         f"(seed {seed}; kinematic, python-fcl): pads {dict(zip(digits, ds, strict=True))} mm "
         f"from the object's surface (target {standoff_mm:g}), pad normals "
         f"{dict(zip(digits, ns, strict=True))} deg off the direction to it, worst penetration "
-        f"{fit.penetration_mm:g} mm; pregrasp opened {best_how[0]:g} deg, approach offset "
+        f"{fit.penetration_mm:g} mm, opposition gap {fit.opposition_gap:g}"
+        f"{'' if others == 'posture' else f', the other fingers {others}'}; pregrasp opened "
+        f"{best_how[0]:g} deg, approach offset "
         f"{best_how[1]} mm (least sweep clearance {best_c * 1e3:.1f} mm), squeeze "
         f"{squeeze_deg:g} deg past the grasp.")
     return best_d, fit

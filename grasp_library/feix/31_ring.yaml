@@ -19,6 +19,6 @@ expected_contacts:
 notes: >-
   Feix #31 Ring: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic, python-fcl):
   pads {'thumb': 1.24, 'index': 1.01} mm from the object's surface (target 1), pad normals
-  {'thumb': 34.8, 'index': 11.7} deg off the direction to it, worst penetration 0 mm; pregrasp
-  opened 25 deg, approach offset [-40, 0, 0] mm (least sweep clearance 0.6 mm), squeeze 12 deg
-  past the grasp.
+  {'thumb': 34.8, 'index': 11.7} deg off the direction to it, worst penetration 0 mm,
+  opposition gap 0.749; pregrasp opened 25 deg, approach offset [-40, 0, 0] mm (least sweep
+  clearance 0.6 mm), squeeze 12 deg past the grasp.

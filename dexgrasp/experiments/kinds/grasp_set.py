@@ -67,12 +67,17 @@ _TABLE_FIRST = ("feix_type", "object", "drift_mm", "rotation_deg", "penetration_
 
 
 def run_trial(config, trial, seed, trial_dir):
+    from dexgrasp.experiments.kinds.common import kinematics_from_config, world_from_config
     from dexgrasp.grasping.check import check_posture
     from dexgrasp.library.posture import load_posture
     prm = config["params"]
     posture, shift = _perturbed(load_posture(trial.params["file"]), trial, seed,
                                 prm["pose_noise_mm"])
-    res, r = check_posture(posture, prm["protocol"], keep_open=True)
+    # the experiment's hand (hand.spec, hand.overrides), world overrides and supply voltage
+    res, r = check_posture(posture, prm["protocol"], keep_open=True,
+                           kin=kinematics_from_config(config),
+                           world_config=world_from_config(config),
+                           supply_voltage=(config.get("hand") or {}).get("supply_voltage"))
     artifacts = []
     try:
         if prm["render"]:

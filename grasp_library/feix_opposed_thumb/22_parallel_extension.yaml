@@ -1,0 +1,32 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #22 Parallel Extension on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
+# ported from grasp_library/feix by `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`;
+# judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
+feix: {id: 22, name: Parallel Extension, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: adducted}
+object: prim_plate
+hand_pose:            # the palm frame in the object frame
+  position_mm: [-13.26, -136.27, 65.12]
+  rpy_deg: [-180.0, -30.0, 90.0]
+approach:
+  offset_mm: [-40.0, 0.0, 0.0]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 13.82, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 0.0, index_mcp: 83.33, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.0, ring_mcp: 35.36, ring_pip: 7.43, little_abd: -0.0, little_mcp: 60.72, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 38.82, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 0.0, index_mcp: 108.33, index_pip: 8.4, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 5.27, ring_abd: -0.0, ring_mcp: 60.36, ring_pip: 32.43, little_abd: -0.0, little_mcp: 85.72, little_pip: 6.97}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 50.82, thumb_mcp: 12.0, thumb_ip: 12.0, index_abd: 0.0, index_mcp: 120.0, index_pip: 20.4, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 17.27, ring_abd: -0.0, ring_mcp: 72.36, ring_pip: 44.43, little_abd: -0.0, little_mcp: 97.72, little_pip: 18.97}}
+expected_contacts:
+  - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
+notes: >-
+  Feix #22 Parallel Extension: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic,
+  python-fcl): pads {'thumb': 1.37, 'index': 1.0, 'middle': 0.2, 'ring': 1.02, 'little': 1.0}
+  mm from the object's surface (target 1), pad normals {'thumb': 31.8, 'index': 12.2,
+  'middle': 1.1, 'ring': 37.1, 'little': 2.1} deg off the direction to it, worst penetration 0
+  mm, opposition gap 0, the other fingers open; pregrasp opened 25 deg, approach offset [-40,
+  0, 0] mm (least sweep clearance 1.1 mm), squeeze 12 deg past the grasp. Tuned by `dexgrasp
+  plan tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml,
+  16 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x0,
+  thumb_abd -12 deg; full-protocol result FAIL: VF2: 3 of ['index_middle', 'index_distal',
+  'middle_middle', 'middle_distal', 'ring_middle', 'ring_distal', 'little_middle',
+  'little_distal'] touch the object (index_distal, middle_distal, little_distal; digits index,
+  little, middle), need 4 link(s) on 4 digit(s); disturbance -x: drift 21.2 mm, rot 4.
