@@ -261,7 +261,7 @@ def _surface_distance(p_obj, objs, faces, probe):
         k = int(np.argmax(h))
         if h[k] <= 0.0:                                   # inside this part
             if h[k] < best[0]:
-                best = (float(h[k]), fn[k] / np.linalg.norm(fn[k]))
+                best = (float(h[k]), fn[k])
             continue
         res = fcl.DistanceResult()
         dist = float(fcl.distance(probe, o, fcl.DistanceRequest(enable_nearest_points=True),
@@ -269,7 +269,7 @@ def _surface_distance(p_obj, objs, faces, probe):
         if dist <= 0.0:     # within the probe's radius of the surface (or, for a part FCL
             d0 = min(float(h[k]), 0.0)   # holds as a mesh, inside it): on the surface
             if d0 < best[0]:
-                best = (d0, -fn[k] / np.linalg.norm(fn[k]))
+                best = (d0, -fn[k])
         elif dist < best[0]:
             v = np.asarray(res.nearest_points[1]) - p_obj
             n = float(np.linalg.norm(v))
@@ -391,9 +391,6 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         t = x[len(idx):] * _POS_SCALE_M
         return A, t
 
-    def surface(p_obj):
-        return _surface_distance(p_obj, objs, faces, probe)
-
     def pads(A, t):
         P = kin.forward(kin.actuators_to_joints(A, check=False))
         out = []
@@ -408,7 +405,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         the nearest surface point, pad normal) in the object frame."""
         A, t = unpack(x)
         P, pp = pads(A, t)
-        return P, t, [(*surface(p_obj), n_obj) for p_obj, n_obj in pp]
+        return P, t, [(*_surface_distance(p_obj, objs, faces, probe), n_obj) for p_obj, n_obj in pp]
 
     def rows(tm, keep=None):
         r = []
