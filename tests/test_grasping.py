@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from dexgrasp.grasping.check import MOTOR_MODES, check_posture
-from dexgrasp.grasping.protocol import PROTOCOLS, get_protocol
+from dexgrasp.grasping.protocol import DRIFT_REFERENCES, PROTOCOLS, RELEASES, get_protocol
 from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import library_dir, load_posture
 
@@ -67,11 +67,21 @@ def test_a_hand_pose_inside_the_object_is_caught(base):
     assert not res.passed
     assert any(k in r for r in res.reasons for k in ("penetration", "rollout", "settle",
                                                     "disturbance")), res.reasons
+    # the palm starts inside the fixed object: the approach diagnostic sees it press
+    assert res.approach_contact_n is not None and res.approach_contact_n > 1.0
+    assert "palm" in res.approach_contact_links
 
 
 def test_protocol_presets_are_named_and_differ_from_the_default():
     assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard"}
     assert get_protocol("dexgraspbench").max_drift_mm == 50.0
+    # DexGraspBench (fc_mocap.py): no fixture while the hand closes, drift from the start pose
+    assert get_protocol("dexgraspbench").release == "start"
+    assert get_protocol("dexgraspbench").drift_reference == "initial"
+    assert (get_protocol("dexgrasp").release, get_protocol("dexgrasp").drift_reference) == (
+        "settle", "grasped")
+    assert all(p.release in RELEASES and p.drift_reference in DRIFT_REFERENCES
+               for p in PROTOCOLS.values())
     assert get_protocol("hard").world_overrides == (("friction", 0.4),)
     assert get_protocol("dexgraspnet2").lift_m == pytest.approx(0.20)
     from dexgrasp.errors import InputError
@@ -156,3 +166,40 @@ def test_net_force_at_release_is_the_sum_of_the_contact_forces(pinch_result):
     assert pinch_result.release_net_force_n == pytest.approx(np.linalg.norm(F), abs=1e-3)
     total = sum(pinch_result.squeeze_contact_links.values())
     assert pinch_result.release_net_force_n <= (1.0 + 0.8) * total + 1e-6
+
+
+def test_dexgraspbench_closes_on_a_free_object(base):
+    """Under ``dexgraspbench`` nothing holds the cylinder while the hand closes (no fixture, so
+    no net force at release is recorded) and drift is measured from its pose before the grasp.
+    The large-diameter wrap holds it (one push, +z, to keep the suite short): the positive
+    control of the preset."""
+    proto = dataclasses.replace(get_protocol("dexgraspbench"), directions=("+z",))
+    res = check_posture(base, proto)
+    assert res.release_net_force_n is None and res.release_net_force_palm_n is None
+    assert res.passed, res.reasons
+    assert set(res.per_direction) == {"+z"}
+    assert res.approach_contact_n is not None
+
+
+def test_a_lost_object_is_pictured_before_release(pinch):
+    """``keep_open`` leaves a snapshot of the end of the squeeze on the rollout; the grasp_set
+    picture restores it when the object ended far from the hand, so a failed tile shows the
+    attempt, not an empty hand."""
+    import pybullet as p
+
+    from dexgrasp.experiments.kinds.grasp_set import _object_lost
+    from dexgrasp.grasping.check import OBJECT_HEIGHT_M
+    res, r = check_posture(pinch, "dexgrasp", keep_open=True)
+    try:
+        body = r.objects[pinch.object]
+        assert r.grasp_snapshot is not None
+        assert not _object_lost(r, pinch)           # the pinch holds the coin
+        p.resetBasePositionAndOrientation(body, [0.0, 0.0, OBJECT_HEIGHT_M + 1.0], [0, 0, 0, 1],
+                                          physicsClientId=r.cid)
+        assert _object_lost(r, pinch)
+        r.restore(r.grasp_snapshot)
+        pos = np.asarray(p.getBasePositionAndOrientation(body, physicsClientId=r.cid)[0])
+        assert np.linalg.norm(pos - [0.0, 0.0, OBJECT_HEIGHT_M]) < 1e-3   # held by the fixture
+        assert not _object_lost(r, pinch)
+    finally:
+        r.close()

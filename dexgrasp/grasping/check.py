@@ -64,6 +64,12 @@ class PostureResult:
     #: enclosing wrap absorbs (a diagnostic, not a pass criterion)
     release_net_force_palm_n: list[float] | None = None
     release_net_force_n: float | None = None
+    #: peak summed hand-object normal force [N] during the pregrasp stage (the palm's approach),
+    #: and the links that touched then: an approach that runs into the object. The fixture
+    #: carries it (a diagnostic, not a pass criterion of ``dexgrasp``); a free object, as under
+    #: ``dexgraspbench``, is knocked away by it
+    approach_contact_n: float | None = None
+    approach_contact_links: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -161,7 +167,10 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
                   supply_voltage: float | None = None):
     """Validate ``posture`` (a :class:`dexgrasp.library.posture.Posture`). Never raises on a
     physics failure: the result says why it failed. With ``keep_open`` the rollout is returned
-    too (for rendering) and the caller closes it.
+    too (for rendering) and the caller closes it; it stands at the grasped state, and
+    ``rollout.grasp_snapshot`` (for :meth:`Rollout.restore`, absent if the rollout failed
+    before) holds the end of the staged keyframes, the object still fixed, so a picture can
+    show the attempt when the object was lost.
 
     ``kin`` is the hand (default: the built-in one), ``world_config`` the world before the
     protocol's overrides, ``supply_voltage`` [V] the motor supply (default: the hand spec's).
@@ -212,8 +221,10 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
                           physicsClientId=r.cid)
         r.world.set_contact_properties(body, [-1])
         r.add_object(posture.object, body)
-        fix = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
-                                 T_w_obj[:3, 3].tolist(), physicsClientId=r.cid)
+        fix = None
+        if proto.release != "start":   # "start": the object is free from the first step
+            fix = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
+                                     T_w_obj[:3, 3].tolist(), physicsClientId=r.cid)
         kf = posture.keyframes
         r.set_pose(kf[0].actuators)
         frames = []
@@ -223,10 +234,14 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             frames.append(Keyframe(k.actuators, k.duration_s, move_s=move, wrist=wrist,
                                    powered=grasp_power, label=k.stage))
         cut = len(frames)
-        if proto.release == "squeeze":
-            cut = next((i for i, k in enumerate(kf) if k.stage == "squeeze"), cut)
+        if proto.release not in ("settle", "start"):   # the fixture lets go as it begins
+            cut = next((i for i, k in enumerate(kf) if k.stage == proto.release), cut)
+        t0 = r.world.t
         tr = r.run(frames[:cut])
-        if tr.status == "ok" and cut < len(frames):
+        _record_approach(res, r, tr, t0 + kf[0].duration_s)
+        if tr.status == "ok" and fix is not None and cut < len(frames):
+            if keep_open:   # the grasp as released, for a picture if the object is lost
+                r.grasp_snapshot = r.save()
             _record_release(res, r, body)
             p.removeConstraint(fix, physicsClientId=r.cid)
             fix = None
@@ -237,6 +252,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         links, _, _ = _contacts(r, body)   # end of the squeeze: what it presses on
         res.squeeze_contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
         res.hand_self_contact_n = round(_self_contact_n(r), 4)
+        if keep_open:   # the end of the squeeze, before release: see ``keep_open``
+            r.grasp_snapshot = r.save()
         if fix is not None:
             _record_release(res, r, body)
             p.removeConstraint(fix, physicsClientId=r.cid)
@@ -267,12 +284,29 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         elif proto.lift_m > 0:
             _lift(r, body, squeeze, proto, res, powered=hold_power)
         else:
-            _disturb(r, body, squeeze, proto, res, spec.mass_kg, powered=hold_power)
+            T_ref = (np.linalg.inv(posture.hand_pose_T_object_palm)
+                     if proto.drift_reference == "initial" else None)
+            _disturb(r, body, squeeze, proto, res, spec.mass_kg, powered=hold_power,
+                     T_ref=T_ref)
         res.passed = not res.reasons
         return (res, r) if keep_open else res
     finally:
         if not keep_open:
             r.close()
+
+
+def _record_approach(res, r, tr, t_end) -> None:
+    """Peak hand-object contact force [N] and touching links up to ``t_end`` (the end of the
+    pregrasp stage). ``link_force_n`` sums contacts with other bodies: here the object only."""
+    t = np.asarray(tr.channels.get("t", []))
+    F = np.asarray(tr.channels.get("link_force_n", [])).reshape(len(t), -1)
+    w = t <= t_end + 1e-9
+    if not np.any(w):
+        return
+    Fw = F[w]
+    res.approach_contact_n = round(float(Fw.sum(axis=1).max()), 4)
+    res.approach_contact_links = [ln for ln, f in zip(r.link_order, Fw.max(axis=0), strict=True)
+                                  if f > CONTACT_FORCE_N]
 
 
 def _record_release(res, r, body) -> None:
@@ -299,10 +333,12 @@ def _object_com(r, body) -> np.ndarray:
     return np.asarray(pos, dtype=float)
 
 
-def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True) -> None:
+def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) -> None:
+    """The six pushes, each from the settled grasp. Drift and rotation are measured in the
+    palm frame from ``T_ref`` (the object in the palm frame; default: the settled grasp)."""
     from dexgrasp.sim.rollout import Keyframe
     base = r.save()
-    T0 = _object_in_palm(r, body)
+    T0 = _object_in_palm(r, body) if T_ref is None else np.asarray(T_ref, dtype=float)
     force = proto.force_scale * mass_kg * 9.81
     axes = {"x": 0, "y": 1, "z": 2}
     worst_d, worst_r = 0.0, 0.0

@@ -18,7 +18,10 @@ The default protocol, ``dexgrasp`` (documented in grasp_library/README.md):
 5. Recorded beside the physics: contacts, forces, drift, motor currents, and the analytic grasp
    quality (Ferrari-Canny epsilon, L1 grasp-wrench-space volume) of the contacts.
 
-Presets for the peers' protocols: ``dexgraspbench`` (5 cm / 15 deg, 2 s per direction),
+Presets for the peers' protocols: ``dexgraspbench`` (as DexGraspBench's force-closure test,
+``src/task/eval_func/fc_mocap.py``: the object is free from the start, no fixture, so the
+closing hand can push it; then 5 cm / 15 deg from the object's pose before the grasp, 2 s per
+direction),
 ``dexgraspnet2`` (lift 20 cm with gravity on; pass if the object rises more than 3 cm) and
 ``hard`` (the default with friction halved, a named world override).
 """
@@ -27,7 +30,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, replace
 
-__all__ = ["Protocol", "PROTOCOLS", "get_protocol"]
+__all__ = ["Protocol", "PROTOCOLS", "RELEASES", "DRIFT_REFERENCES", "get_protocol"]
 
 
 @dataclass(frozen=True)
@@ -51,7 +54,12 @@ class Protocol:
     gravity: bool = False
     world_overrides: tuple = ()        # named WorldConfig overrides (reported)
     release: str = "settle"            # the object's fixture lets go: "settle" (after the
-    #                                    last keyframe) or "squeeze" (as the squeeze begins)
+    #                                    last keyframe), "start" (never fixed: the object is
+    #                                    free from the first step) or a stage name ("grasp",
+    #                                    "squeeze": as that stage begins)
+    drift_reference: str = "grasped"   # drift and rotation measured from: "grasped" (the
+    #                                    settled grasp) or "initial" (the object's planned pose
+    #                                    relative to the palm, before the hand closes)
     fail_fast: bool = False            # stop at the first failure (screening in dexgrasp plan)
 
     def to_dict(self) -> dict:
@@ -67,9 +75,12 @@ PROTOCOLS = {
     "dexgrasp": _DEFAULT,
     "dexgraspbench": replace(_DEFAULT, name="dexgraspbench", max_drift_mm=50.0, disturb_s=2.0,
                              max_penetration_mm=10.0, check_contacts=False,
-                             check_self_collision=False,
-                             description="DexGraspBench: m g along six directions for 2 s, "
-                                         "pass within 5 cm and 15 deg; reject > 1 cm start "
+                             check_self_collision=False, release="start",
+                             drift_reference="initial",
+                             description="DexGraspBench: the object free (no fixture, gravity "
+                                         "off) while the hand closes; m g along six "
+                                         "directions for 2 s, pass within 5 cm and 15 deg of "
+                                         "the object's pose before the grasp; reject > 1 cm "
                                          "penetration"),
     "dexgraspnet2": replace(_DEFAULT, name="dexgraspnet2", lift_m=0.20, gravity=True,
                             check_contacts=False, check_self_collision=False,
@@ -79,6 +90,10 @@ PROTOCOLS = {
     "hard": replace(_DEFAULT, name="hard", world_overrides=(("friction", 0.4),),
                     description="the dexgrasp protocol with friction halved (0.8 -> 0.4)"),
 }
+
+
+RELEASES = ("settle", "start", "grasp", "squeeze")
+DRIFT_REFERENCES = ("grasped", "initial")
 
 
 def get_protocol(name: str) -> Protocol:

@@ -63,7 +63,21 @@ def _perturbed(posture, trial, seed, noise_mm):
 
 #: metrics shown in the report's per-trial table, in this order (the rest follow in the JSON)
 _TABLE_FIRST = ("feix_type", "object", "drift_mm", "rotation_deg", "penetration_mm", "epsilon",
-                "release_net_force_n", "max_current_a")
+                "release_net_force_n", "approach_contact_n", "max_current_a")
+
+
+#: the picture shows the grasp before release when the object ended this far from where the
+#: posture holds it, in the palm frame [m] (lost: flung or drifted out of the hand)
+LOST_PICTURE_M = 0.05
+
+
+def _object_lost(r, posture) -> bool:
+    from dexgrasp.grasping.check import _object_in_palm
+    body = r.objects.get(posture.object)
+    if body is None:
+        return False
+    planned = np.linalg.inv(posture.hand_pose_T_object_palm)[:3, 3]   # object in the palm
+    return bool(np.linalg.norm(_object_in_palm(r, body)[:3, 3] - planned) > LOST_PICTURE_M)
 
 
 def run_trial(config, trial, seed, trial_dir):
@@ -78,17 +92,22 @@ def run_trial(config, trial, seed, trial_dir):
                            kin=kinematics_from_config(config),
                            world_config=world_from_config(config),
                            supply_voltage=(config.get("hand") or {}).get("supply_voltage"))
-    artifacts = []
+    artifacts, shown = [], None
     try:
         if prm["render"]:
             from dexgrasp.grasping.check import OBJECT_HEIGHT_M
             from dexgrasp.sim.camera import save_png, snapshot
+            shown = "grasped"
+            if _object_lost(r, posture) and getattr(r, "grasp_snapshot", None) is not None:
+                r.restore(r.grasp_snapshot)   # show the attempt, not an empty hand
+                shown = "before release"
             img = snapshot(r.cid, [0, 0, OBJECT_HEIGHT_M], width=prm["image_px"],
                            height=prm["image_px"])
             artifacts.append(str(save_png(img, Path(trial_dir) / "grasp.png")))
     finally:
         r.close()
     d = res.to_dict()
+    d["picture_state"] = shown
     d.update(category=posture.feix.category, name=posture.feix.name,
              feix_type=f"{posture.feix.id:02d} {posture.feix.name}", palm_shift_mm=shift)
     # the report's trial table shows the first scalar metrics: the headline ones go first
@@ -121,6 +140,10 @@ def summarize(config, records):
             "by_category": {k: f"{v[0]}/{v[1]}" for k, v in sorted(by_cat.items())},
             "by_type": _rate(ok, "feix_type"), "by_object": _rate(ok, "object"),
             "failures": {r["trial_id"]: r.get("reason") for r in records if not r["passed"]},
+            # approaches that run into the object (> 1 N while the palm moves in; the fixture
+            # carries it): a free object would be knocked away (see the dexgraspbench preset)
+            "approach_contact": {r["trial_id"]: r["metrics"]["approach_contact_n"] for r in ok
+                                 if (r["metrics"].get("approach_contact_n") or 0.0) > 1.0},
             "median_epsilon": float(np.median([r["metrics"]["epsilon"] for r in ok
                                                if r["metrics"].get("epsilon") is not None]))
             if ok else None}
@@ -147,6 +170,8 @@ def plots(config, records, run_dir):
         title = f"{m.get('feix_id', '')} {m.get('name', rec['trial_id'])}"
         if "__" in rec["trial_id"]:   # a grasp type on another object: name the object
             title = f"{m.get('feix_id', '')} {m.get('object', '')}"
+        if m.get("picture_state") == "before release":
+            title = title[:24] + " *"
         ax.set_title(title[:26], fontsize=7)
         ax.set_xlabel(f"{'PASS' if rec.get('passed') else 'FAIL'}  drift "
                       f"{'-' if drift is None else f'{drift:.0f}'} mm  eps "
@@ -159,8 +184,11 @@ def plots(config, records, run_dir):
             s.set_linewidth(4)
     for ax in list(axes.flat)[len(recs):]:
         ax.axis("off")
+    lost = any(r.get("metrics", {}).get("picture_state") == "before release" for r in recs)
     fig.suptitle(f"{config.get('name', '')}: blue power, green intermediate, orange precision "
-                 f"(cf. paper Fig. 7a)", fontsize=9)
+                 f"(cf. paper Fig. 7a)" + ("\n* object lost: pictured at the end of the "
+                                           "squeeze, before release" if lost else ""),
+                 fontsize=9)
     path = Path(run_dir) / "grasp_grid.png"
     save_figure(fig, path)
     return [("Grasps by Feix number", path)]
