@@ -3,6 +3,7 @@ library's naming and contact rules (kinematic; no physics rollout here)."""
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 
 import numpy as np
@@ -96,6 +97,12 @@ def test_score_orders_outcomes():
     ok = PostureResult("f", 1, "o", "dexgrasp", passed=True, drift_mm=3.0, rotation_deg=2.0)
     s = [score(r, groups) for r in (none, touch, held, ok)]
     assert s == sorted(s) and len(set(s)) == 4
+    # an approach that presses the fixed object costs, bounded, and a pass still beats any fail
+    bumped = dataclasses.replace(ok, approach_contact_n=2000.0)
+    assert score(held, groups) < score(bumped, groups) < score(ok, groups)
+    assert score(ok, groups) - score(bumped, groups) == pytest.approx(100.0)
+    assert score(dataclasses.replace(held, approach_contact_n=10.0), groups) == pytest.approx(
+        score(held, groups) - 5.0)
 
 
 def test_contact_group_needs_links_and_digits():

@@ -44,7 +44,9 @@ Scores (:func:`score`): a pass scores 1000 minus the worst drift [mm] and rotati
 otherwise each held disturbance direction scores 100; each contact group scores up to 30 for
 its links and digits pressing at the end of the squeeze (object still fixed) and up to 20 for
 touching after release; hand-hand contact force costs 0.5 per N (at most 60); penetration and
-self-collision cost 60 each, a rollout that ends early 200.
+self-collision cost 60 each, a rollout that ends early 200; hand-object contact while the palm
+moves in (``approach_contact_n``, which the fixture carries) costs 0.5 per N (at most 100),
+passes included, so of two passes the one with the clean approach wins.
 """
 
 from __future__ import annotations
@@ -246,9 +248,11 @@ def _default_kin():
 def score(res, groups=()) -> float:
     """The search objective of a :class:`~dexgrasp.grasping.check.PostureResult` whose
     posture has contact ``groups`` (module docstring)."""
+    # an approach that runs into the (fixed) object: a free object would be knocked away
+    approach = min(100.0, 0.5 * (res.approach_contact_n or 0.0))
     if res.passed:
-        return 1000.0 - (res.drift_mm or 0.0) - (res.rotation_deg or 0.0)
-    s = 100.0 * sum(bool(d["held"]) for d in res.per_direction.values())
+        return 1000.0 - (res.drift_mm or 0.0) - (res.rotation_deg or 0.0) - approach
+    s = 100.0 * sum(bool(d["held"]) for d in res.per_direction.values()) - approach
     for g in groups:   # pressing at the end of the squeeze (object still fixed) ...
         s += 30.0 * _met(g, res.squeeze_contact_links)
         s += 20.0 * _met(g, res.contact_links)   # ... and still touching after release
