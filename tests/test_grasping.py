@@ -82,6 +82,8 @@ def test_protocol_presets_are_named_and_differ_from_the_default():
         "settle", "grasped")
     assert all(p.release in RELEASES and p.drift_reference in DRIFT_REFERENCES
                for p in PROTOCOLS.values())
+    with pytest.raises(ValueError, match="release 'later'"):
+        dataclasses.replace(get_protocol("dexgrasp"), release="later")
     assert get_protocol("hard").world_overrides == (("friction", 0.4),)
     assert get_protocol("dexgraspnet2").lift_m == pytest.approx(0.20)
     from dexgrasp.errors import InputError

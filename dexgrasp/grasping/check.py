@@ -26,7 +26,8 @@ import pybullet as p
 
 from dexgrasp.grasping.protocol import Protocol, get_protocol
 
-__all__ = ["PostureResult", "check_posture", "OBJECT_HEIGHT_M", "MOTOR_MODES"]
+__all__ = ["PostureResult", "check_posture", "planned_object_in_palm", "OBJECT_HEIGHT_M",
+           "MOTOR_MODES"]
 
 OBJECT_HEIGHT_M = 0.5   # the object's origin in the world [m] (free space, no table)
 CONTACT_FORCE_N = 1e-3  # a link "touches" when its summed normal force exceeds this [N]
@@ -78,6 +79,11 @@ class PostureResult:
 def _rot_deg(Ra, Rb) -> float:
     c = (np.trace(Ra.T @ Rb) - 1.0) / 2.0
     return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+
+
+def planned_object_in_palm(posture) -> np.ndarray:
+    """The object's pose in the palm frame (4x4) as the posture places it, before any motion."""
+    return np.linalg.inv(posture.hand_pose_T_object_palm)
 
 
 def _object_in_palm(r, body) -> np.ndarray:
@@ -284,8 +290,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         elif proto.lift_m > 0:
             _lift(r, body, squeeze, proto, res, powered=hold_power)
         else:
-            T_ref = (np.linalg.inv(posture.hand_pose_T_object_palm)
-                     if proto.drift_reference == "initial" else None)
+            T_ref = (planned_object_in_palm(posture) if proto.drift_reference == "initial"
+                     else None)
             _disturb(r, body, squeeze, proto, res, spec.mass_kg, powered=hold_power,
                      T_ref=T_ref)
         res.passed = not res.reasons

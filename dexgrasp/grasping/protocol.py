@@ -33,6 +33,11 @@ from dataclasses import asdict, dataclass, replace
 __all__ = ["Protocol", "PROTOCOLS", "RELEASES", "DRIFT_REFERENCES", "get_protocol"]
 
 
+#: when the object's fixture lets go (see ``Protocol.release``) and what drift is measured from
+RELEASES = ("settle", "start", "grasp", "squeeze")
+DRIFT_REFERENCES = ("grasped", "initial")
+
+
 @dataclass(frozen=True)
 class Protocol:
     """Thresholds and timings of a validation protocol (SI units except where named)."""
@@ -62,6 +67,14 @@ class Protocol:
     #                                    relative to the palm, before the hand closes)
     fail_fast: bool = False            # stop at the first failure (screening in dexgrasp plan)
 
+    def __post_init__(self):
+        if self.release not in RELEASES:
+            raise ValueError(f"protocol {self.name}: release '{self.release}' not one of "
+                             f"{', '.join(RELEASES)}")
+        if self.drift_reference not in DRIFT_REFERENCES:
+            raise ValueError(f"protocol {self.name}: drift_reference '{self.drift_reference}' "
+                             f"not one of {', '.join(DRIFT_REFERENCES)}")
+
     def to_dict(self) -> dict:
         d = asdict(self)
         d["world_overrides"] = dict(self.world_overrides)
@@ -90,10 +103,6 @@ PROTOCOLS = {
     "hard": replace(_DEFAULT, name="hard", world_overrides=(("friction", 0.4),),
                     description="the dexgrasp protocol with friction halved (0.8 -> 0.4)"),
 }
-
-
-RELEASES = ("settle", "start", "grasp", "squeeze")
-DRIFT_REFERENCES = ("grasped", "initial")
 
 
 def get_protocol(name: str) -> Protocol:

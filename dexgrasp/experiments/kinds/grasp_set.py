@@ -72,11 +72,11 @@ LOST_PICTURE_M = 0.05
 
 
 def _object_lost(r, posture) -> bool:
-    from dexgrasp.grasping.check import _object_in_palm
+    from dexgrasp.grasping.check import _object_in_palm, planned_object_in_palm
     body = r.objects.get(posture.object)
     if body is None:
         return False
-    planned = np.linalg.inv(posture.hand_pose_T_object_palm)[:3, 3]   # object in the palm
+    planned = planned_object_in_palm(posture)[:3, 3]
     return bool(np.linalg.norm(_object_in_palm(r, body)[:3, 3] - planned) > LOST_PICTURE_M)
 
 
