@@ -13,6 +13,7 @@ import json
 import click
 
 from dexgrasp.cli_library import library_group
+from dexgrasp.grasping.protocol import PROTOCOLS
 
 __all__ = ["library_check"]
 
@@ -20,7 +21,7 @@ __all__ = ["library_check"]
 @library_group.command("check")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option("--protocol", default="dexgrasp", show_default=True,
-              type=click.Choice(["dexgrasp", "dexgraspbench", "dexgraspnet2", "hard"]),
+              type=click.Choice(list(PROTOCOLS)),
               help="Validation protocol (see grasp_library/README.md).")
 @click.option("--render", type=click.Path(file_okay=False), default=None,
               help="Also save a picture of each grasped state into this folder.")

@@ -7,9 +7,11 @@ import json
 
 import click
 
+from dexgrasp.grasping.protocol import PROTOCOLS
+
 __all__ = ["plan_group"]
 
-_PROTOCOLS = click.Choice(["dexgrasp", "dexgraspbench", "dexgraspnet2", "hard"])
+_PROTOCOLS = click.Choice(list(PROTOCOLS))
 
 
 @click.group("plan")
@@ -200,13 +202,62 @@ def plan_pad(files, dst_spec, seed, write, as_json):
                                 f"{fit.opposition_gap:.2f}"))
 
 
+@plan_group.command("approach")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--margin-mm", default=2.5, show_default=True, type=click.FloatRange(0, 20),
+              help="Clearance every digit link keeps from the object along the approach [mm].")
+@click.option("--palm-margin-mm", default=0.5, show_default=True, type=click.FloatRange(0, 20),
+              help="Clearance the palm keeps [mm] (a palm grasp lands it on the object).")
+@click.option("--samples", default=21, show_default=True, type=click.IntRange(2, 1000),
+              help="Palm positions checked along the approach path, both ends included.")
+@click.option("--retreat", is_flag=True,
+              help="Also move the grasp pose back along the approach direction (at most 30 mm) "
+                   "to clear the palm and digits that opening cannot clear.")
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description (default: the built-in hand).")
+@click.option("--write", is_flag=True, help="Write the cleared approach into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_approach(files, margin_mm, palm_margin_mm, samples, retreat, dst_spec, write, as_json):
+    """Sweep the approach of POSTURE_FILE... against the object (python-fcl, no physics) and
+    open the pregrasp shape of every digit that comes closer than the margin, so the hand
+    does not press the object before it grasps it. The grasp and squeeze targets are kept.
+
+    Reports per file the closest approach before and after [mm] (negative: penetration), the
+    links that came too close, each opened digit's scale on its pregrasp flexion (1 unchanged,
+    0 fully open), the retreat [mm] and what is still blocked. Exit 0 when every approach is
+    clear afterwards, 1 when some link is still blocked. Judge the result in simulation
+    with `dexgrasp library check` under both `--protocol dexgrasp` and `dexgraspbench`; see
+    dexgrasp.grasping.approach."""
+    from dexgrasp.grasping.approach import clear_approach
+    from dexgrasp.grasping.plan import leading_comments
+
+    def text(fix):
+        hits = ", ".join(f"{ln} {d:+.1f}" for ln, (d, _) in fix.before.links.items()
+                         if ln in fix.before.hits(margin_mm, palm_margin_mm))
+        opened = ", ".join(f"{k} x{v:.2f}" for k, v in fix.opened.items())
+        return (f"closest {fix.before.min_mm:+.1f} -> {fix.after.min_mm:+.1f} mm"
+                f"{'; too close: ' + hits + ' mm' if hits else ''}"
+                f"{'; opened ' + opened if opened else ''}"
+                f"{f'; retreat {fix.retreat_mm:.1f} mm' if fix.retreat_mm else ''}"
+                f"{'; still blocked: ' + ', '.join(fix.blocked) if fix.blocked else ''}")
+
+    rows = _resolve_files(files, dst_spec, write, as_json,
+                          lambda data, dst, hc: clear_approach(
+                              data, kin=dst, hc=hc, margin_mm=margin_mm,
+                              palm_margin_mm=palm_margin_mm, samples=samples, retreat=retreat),
+                          lambda fix: fix.to_dict(), text, header=leading_comments)
+    if any(r["blocked"] for r in rows):
+        raise click.exceptions.Exit(1)
+
+
 def _kin(spec_path):
     from dexgrasp.experiments.kinds.common import kinematics_from_config
     return kinematics_from_config({"hand": {"spec": spec_path}})
 
 
-def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
-    """Load every file first (exit 2 on a bad one), re-solve each, report, optionally write."""
+def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, header=None):
+    """Load every file first (exit 2 on a bad one), re-solve each, report, optionally write
+    (keeping the file's leading comments through ``header``, default :func:`_header`)."""
     from pathlib import Path
 
     import yaml
@@ -227,10 +278,12 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text):
         except ValueError as exc:          # e.g. no thumb and finger to plan a pad grasp for
             raise InputError(f"{f}: {exc}") from None
         rows.append({"file": f, **to_json(fit)})
-        if write:
-            Path(f).write_text(dump_posture_text(new, _header(text)))
+        write_f = write and new != yaml.safe_load(text)    # an unchanged file is not rewritten
+        if write_f:
+            Path(f).write_text(dump_posture_text(new, (header or _header)(text)))
             load_posture(f)
         if not as_json:
-            click.echo(f"{f}: {to_text(fit)}{'  (written)' if write else ''}")
+            click.echo(f"{f}: {to_text(fit)}{'  (written)' if write_f else ''}")
     if as_json:
         click.echo(json.dumps(rows, indent=2))
+    return rows

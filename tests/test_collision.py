@@ -117,3 +117,22 @@ def test_penetration_external_meshes():
     Tm = trimesh.transformations.translation_matrix((0.025, 0.0, 0.01))
     assert HC.penetration("index_distal", np.eye(4), ring, Tm) == pytest.approx(13.4e-3,
                                                                                  abs=5e-4)
+
+
+def test_clearance_is_the_signed_distance_to_external_meshes():
+    """Same box as above: the distal phalanx's palmar face (x = 8 mm) is 3 mm inside a box
+    starting at x = 5 mm; moved 10 mm away the gap is 7 mm. Overlapping, the clearance is
+    minus :meth:`penetration`, also for a non-convex mesh."""
+    box = trimesh.creation.box(extents=(0.1, 0.2, 0.2))
+    box.apply_translation((0.055, 0.0, 0.0))
+    assert HC.clearance("index_distal", np.eye(4), box) == pytest.approx(-3e-3, abs=2e-4)
+    away = trimesh.transformations.translation_matrix((0.01, 0.0, 0.0))
+    assert HC.clearance("index_distal", np.eye(4), box, away) == pytest.approx(7e-3, abs=2e-4)
+    ring = trimesh.creation.annulus(r_min=0.02, r_max=0.05, height=0.2)
+    Tm = trimesh.transformations.translation_matrix((0.025, 0.0, 0.01))
+    assert HC.clearance("index_distal", np.eye(4), ring, Tm) == pytest.approx(
+        -HC.penetration("index_distal", np.eye(4), ring, Tm), abs=1e-9)
+    far = trimesh.transformations.translation_matrix((0.3, 0.0, 0.0))
+    gap = HC.clearance("index_distal", np.eye(4), ring, far)
+    # the ring's outer wall (r = 50 mm about x = 300 mm) against the palmar face at x = 8 mm
+    assert gap == pytest.approx(0.3 - 0.05 - 0.008, abs=1.5e-3)

@@ -14,7 +14,11 @@ from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import library_dir, load_posture
 
 BASE = library_dir() / "01_large_diameter.yaml"
-PINCH = library_dir() / "09_palmar_pinch.yaml"  # VF1 thumb_distal, VF2 index_distal; passes
+# VF1 thumb_distal, VF2 index_distal. It passes the ``lenient`` protocol (the default without
+# the approach criterion): its curled middle finger presses the fixed coin with 190 N on the way
+# in and holds it in the pinch, which the default protocol fails. The validator's other negative
+# controls below are each checked against this lenient pass, so each changes one thing.
+PINCH = library_dir() / "09_palmar_pinch.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -29,8 +33,8 @@ def pinch():
 
 @pytest.fixture(scope="module")
 def pinch_result(pinch):
-    """The positive control: the unmodified palmar pinch through the default protocol."""
-    return check_posture(pinch, "dexgrasp")
+    """The positive control: the unmodified palmar pinch through the ``lenient`` protocol."""
+    return check_posture(pinch, "lenient")
 
 
 def _middle_does_the_index_work(src, folder):
@@ -67,13 +71,24 @@ def test_a_hand_pose_inside_the_object_is_caught(base):
     assert not res.passed
     assert any(k in r for r in res.reasons for k in ("penetration", "rollout", "settle",
                                                     "disturbance")), res.reasons
-    # the palm starts inside the fixed object: the approach diagnostic sees it press
+    # the palm starts inside the fixed object: the approach criterion sees it press
     assert res.approach_contact_n is not None and res.approach_contact_n > 1.0
     assert "palm" in res.approach_contact_links
+    assert any(r.startswith("approach presses the object") and "palm" in r
+               for r in res.reasons), res.reasons
 
 
 def test_protocol_presets_are_named_and_differ_from_the_default():
-    assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard"}
+    assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard", "lenient"}
+    # the approach may press the fixed object with at most 1 N, except where the object is
+    # free (DexGraspBench: the physics judges) and in the pre-2026-12-17 ``lenient`` default
+    assert get_protocol("dexgrasp").max_approach_contact_n == 1.0
+    assert get_protocol("hard").max_approach_contact_n == 1.0
+    assert get_protocol("dexgraspbench").max_approach_contact_n is None
+    assert get_protocol("dexgraspnet2").max_approach_contact_n is None   # its hand is placed
+    assert dataclasses.replace(get_protocol("lenient"), name="dexgrasp",
+                               description=get_protocol("dexgrasp").description,
+                               max_approach_contact_n=1.0) == get_protocol("dexgrasp")
     assert get_protocol("dexgraspbench").max_drift_mm == 50.0
     # DexGraspBench (fc_mocap.py): no fixture while the hand closes, drift from the start pose
     assert get_protocol("dexgraspbench").release == "start"
@@ -97,6 +112,19 @@ def test_the_palmar_pinch_passes_as_the_positive_control(pinch_result):
     assert pinch_result.contact_links.get("index_distal", 0.0) > 0.0
 
 
+def test_an_approach_that_shoves_the_object_fails_the_default_protocol(pinch, pinch_result):
+    """Negative control of the approach criterion: the same rollout as the lenient pass (the
+    protocols differ in nothing else), failed for the 190 N its middle finger puts on the coin
+    while the palm moves in, and for nothing else."""
+    res = check_posture(pinch, "dexgrasp")
+    assert res.approach_contact_n == pytest.approx(pinch_result.approach_contact_n)
+    assert res.approach_contact_n > 100.0
+    assert not res.passed
+    assert len(res.reasons) == 1 and res.reasons[0].startswith(
+        "approach presses the object with"), res.reasons
+    assert "middle_" in res.reasons[0]
+
+
 def test_contacts_on_the_wrong_virtual_finger_fail_naming_it(pinch, pinch_result, tmp_path):
     """The palmar pinch with the middle finger doing the index's job (the index stays open,
     expected contacts still thumb_distal + index_distal) must fail naming VF2, while the
@@ -109,7 +137,7 @@ def test_contacts_on_the_wrong_virtual_finger_fail_naming_it(pinch, pinch_result
     assert np.allclose(wrong.keyframes[-1].actuators[ACTUATOR_NAMES.index("middle_pip")],
                        pinch.keyframes[-1].actuators[ACTUATOR_NAMES.index("index_pip")])
     assert wrong.expected_contacts == pinch.expected_contacts
-    res = check_posture(wrong, "dexgrasp")
+    res = check_posture(wrong, "lenient")
     assert pinch_result.passed, pinch_result.reasons        # the check discriminates
     assert not res.passed
     assert any(r.startswith("VF2:") and "index_distal" in r for r in res.reasons), res.reasons
@@ -125,7 +153,7 @@ def test_unknown_motor_mode_is_an_input_error(pinch):
 def test_motors_off_from_the_start_fail_the_grasp_check(pinch):
     """Required negative control: unpowered from t = 0 (H-bridges at 0 V, servos unpowered)
     the fingers stay at the pregrasp pose, nothing touches the coin and it is lost."""
-    res = check_posture(pinch, "dexgrasp", motors="off")
+    res = check_posture(pinch, "lenient", motors="off")
     assert not res.passed and res.reasons
     assert res.motors == "off"
     assert res.max_current_a == 0.0
@@ -143,7 +171,7 @@ def test_motors_off_after_the_grasp_lose_the_contacts(pinch_result, pinch):
     (0.05 N left on index_proximal and thumb_distal, the coin resting on the locked fingers):
     a lift does not tell a powered from an unpowered grasp of a light object, which is why the
     default protocol pushes with m g in six directions instead."""
-    res = check_posture(pinch, "dexgrasp", motors="off-after-grasp")
+    res = check_posture(pinch, "lenient", motors="off-after-grasp")
     assert pinch_result.passed, pinch_result.reasons
     assert not res.passed
     assert res.max_current_a == 0.0  # measured during the (unpowered) settle
@@ -191,7 +219,7 @@ def test_a_lost_object_is_pictured_before_release(pinch):
 
     from dexgrasp.experiments.kinds.grasp_set import _object_lost
     from dexgrasp.grasping.check import OBJECT_HEIGHT_M
-    res, r = check_posture(pinch, "dexgrasp", keep_open=True)
+    res, r = check_posture(pinch, "lenient", keep_open=True)
     try:
         body = r.objects[pinch.object]
         assert r.grasp_snapshot is not None

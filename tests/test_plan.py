@@ -186,7 +186,7 @@ def test_cli_adapt_writes_a_valid_file_and_rejects_unknown_objects(tmp_path, cap
 
 def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
     """A posture that passes as it is ends the search at its first rollout and is not
-    rewritten (one full-protocol rollout, ~20 s)."""
+    rewritten (one full-protocol rollout, ~20 s; #9 passes the ``lenient`` protocol)."""
     import json
 
     from dexgrasp.cli import main
@@ -194,7 +194,8 @@ def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
     path = tmp_path / src.name
     shutil.copy(src, path)
     capsys.readouterr()
-    assert main(["plan", "tune", str(path), "--budget", "3", "--write", "--json"]) == 0
+    assert main(["plan", "tune", str(path), "--budget", "3", "--write", "--json",
+                 "--protocol", "lenient"]) == 0
     (row,) = json.loads(capsys.readouterr().out)
     assert row["passed"] and row["screened"] == 1 and row["written"] is None
     assert path.read_text() == src.read_text()
@@ -269,3 +270,20 @@ def test_centring_puts_the_object_at_the_pads_of_the_hand_it_is_given(spec):
     T = transform(np.asarray(hp["position_mm"]) * 1e-3, np.radians(hp["rpy_deg"]))
     # the object's origin in the palm frame; positions are written to 0.01 mm
     assert np.linalg.norm(np.linalg.inv(T)[:3, 3] - pads) < 2e-5
+
+
+def test_clear_candidate_is_the_cleared_approach_and_tune_notes_keep_it():
+    """``Candidate(clear=True)`` applies `dexgrasp plan approach --retreat` first; a new tune
+    note replaces an old one but keeps the approach sentence."""
+    from dexgrasp.grasping.approach import clear_approach
+    from dexgrasp.grasping.plan import _without_tune_note
+    data = yaml.safe_load((LIB / "09_palmar_pinch.yaml").read_text())
+    cleared, _ = clear_approach(data, retreat=True)
+    assert apply_candidate(data, Candidate(clear=True)) == cleared
+    assert "approach cleared" in Candidate(clear=True).label()
+    notes = ("Pinch. Tuned by `dexgrasp plan tune` (protocol dexgrasp): squeeze 12 deg; "
+             "full-protocol result FAIL: VF1: 0 of ['thumb_distal']. Approach cleared by "
+             "`dexgrasp plan approach` (margin 2.5 mm): opened the pregrasp middle x0.27.")
+    assert _without_tune_note(notes) == ("Pinch. Approach cleared by `dexgrasp plan approach` "
+                                         "(margin 2.5 mm): opened the pregrasp middle x0.27.")
+    assert _without_tune_note("Pinch. Tuned by `dexgrasp plan tune` (seed 1): x.") == "Pinch."

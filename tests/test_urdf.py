@@ -168,3 +168,23 @@ def test_render_checks_its_inputs(spec, tmp_path):
     with pytest.raises(ValueError, match="unknown view"):
         render_hand(spec, {}, "below", tmp_path / "x.png")
     assert not (tmp_path / "x.png").exists()
+
+
+def test_simulation_urdf_is_written_once_per_content(tmp_path, monkeypatch):
+    """The URDF PyBullet loads lives in one content-keyed folder under $DEXGRASP_CACHE that
+    every process reuses (no folder left behind per process), and a changed spec gets its own."""
+    import copy
+
+    from dexgrasp.kinematics import HandKinematics
+    from dexgrasp.sim import rollout
+    monkeypatch.setenv("DEXGRASP_CACHE", str(tmp_path))
+    monkeypatch.setattr(rollout, "_URDF_CACHE", {})
+    spec = HandKinematics.default().spec
+    first = rollout._cached_urdf(spec)
+    assert first.exists() and first.parent.parent == tmp_path / "urdf"
+    rollout._URDF_CACHE.clear()                     # as a new process would
+    assert rollout._cached_urdf(spec) == first
+    assert [p.name for p in (tmp_path / "urdf").iterdir()] == [first.parent.name]
+    other = copy.copy(spec)
+    object.__setattr__(other, "path", "elsewhere.yaml")
+    assert rollout._cached_urdf(other).parent != first.parent

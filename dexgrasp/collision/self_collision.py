@@ -250,26 +250,46 @@ class HandCollision:
         (``trimesh.proximity.signed_distance``), which equals the penetration depth for
         shallow contacts. The result is the largest over the components.
         """
-        import trimesh
-
         T_mesh = np.eye(4) if mesh_pose is None else np.asarray(mesh_pose, dtype=float)
         link_obj = self._place(link, pose)
         tf = _tf(T_mesh)
-        req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
         depth = 0.0
         for comp, obj in self._external(mesh):
             obj.setTransform(tf)
-            res = fcl.CollisionResult()
-            if not fcl.collide(link_obj, obj, req, res):
-                continue
-            if comp.is_convex:
-                d = max((c.penetration_depth for c in res.contacts), default=0.0)
-            else:
-                T_rel = np.linalg.solve(T_mesh, np.asarray(pose, dtype=float))  # link in mesh
-                lv = self.meshes[link].vertices @ T_rel[:3, :3].T + T_rel[:3, 3]
-                cv = (comp.vertices - T_rel[:3, 3]) @ T_rel[:3, :3]            # mesh in link
-                d = max(float(np.max(trimesh.proximity.signed_distance(comp, lv))),
-                        float(np.max(trimesh.proximity.signed_distance(self.meshes[link],
-                                                                       cv))))
-            depth = max(depth, float(d))
+            d = self._depth(link, link_obj, pose, comp, obj, T_mesh)
+            depth = max(depth, 0.0 if d is None else d)
         return depth
+
+    def clearance(self, link: str, pose, mesh, mesh_pose=None) -> float:
+        """Signed distance [m] of ``link`` at ``pose`` (4x4) to ``mesh`` (trimesh [m]) at
+        ``mesh_pose`` (4x4, default identity): the gap when apart (FCL distance), minus the
+        penetration depth (as :meth:`penetration`) when overlapping; the smallest over the
+        mesh's connected components."""
+        T_mesh = np.eye(4) if mesh_pose is None else np.asarray(mesh_pose, dtype=float)
+        link_obj = self._place(link, pose)
+        tf = _tf(T_mesh)
+        out = np.inf
+        for comp, obj in self._external(mesh):
+            obj.setTransform(tf)
+            d = self._depth(link, link_obj, pose, comp, obj, T_mesh)
+            out = min(out, -d if d is not None else self._signed(link_obj, obj,
+                                                                  witness=False)[0])
+        return float(out)
+
+    def _depth(self, link, link_obj, pose, comp, obj, T_mesh) -> float | None:
+        """Penetration depth [m] of the placed ``link_obj`` into one placed mesh component,
+        ``None`` when they do not collide (see :meth:`penetration`)."""
+        import trimesh
+
+        req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
+        res = fcl.CollisionResult()
+        if not fcl.collide(link_obj, obj, req, res):
+            return None
+        if comp.is_convex:
+            return max((c.penetration_depth for c in res.contacts), default=0.0)
+        T_rel = np.linalg.solve(T_mesh, np.asarray(pose, dtype=float))  # link in mesh
+        lv = self.meshes[link].vertices @ T_rel[:3, :3].T + T_rel[:3, 3]
+        cv = (comp.vertices - T_rel[:3, 3]) @ T_rel[:3, :3]            # mesh in link
+        return max(float(np.max(trimesh.proximity.signed_distance(comp, lv))),
+                   float(np.max(trimesh.proximity.signed_distance(self.meshes[link], cv))),
+                   0.0)

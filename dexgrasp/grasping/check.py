@@ -245,6 +245,10 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         t0 = r.world.t
         tr = r.run(frames[:cut])
         _record_approach(res, r, tr, t0 + kf[0].duration_s)
+        cap = proto.max_approach_contact_n
+        if cap is not None and (res.approach_contact_n or 0.0) > cap:
+            res.reasons.append(f"approach presses the object with {res.approach_contact_n:.1f} "
+                               f"N > {cap:g} N ({', '.join(res.approach_contact_links)})")
         if tr.status == "ok" and fix is not None and cut < len(frames):
             if keep_open:   # the grasp as released, for a picture if the object is lost
                 r.grasp_snapshot = r.save()

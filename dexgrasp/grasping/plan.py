@@ -22,11 +22,16 @@
   the palm; +y radial; +z distal), applied to ``hand_pose``; the approach keeps its offset;
 - ``reach_deg`` / ``reach_digits``: the digits of an unmet contact group that do not touch
   the object close further (their flexion actuators, from the grasp keyframe on, within
-  limits; a digit already at its limits is not tried).
+  limits; a digit already at its limits is not tried);
+- ``clear``: the approach cleared first by :func:`dexgrasp.grasping.approach.clear_approach`
+  (``dexgrasp plan approach --retreat``): digits that would press the object on the way in are
+  opened in the pregrasp, a palm inside the object moved back. Tried right after the file
+  when its rollout failed the protocol's approach criterion; later candidates keep it.
 
 Friction, gains, masses and the world are untouched: every candidate is judged by the same
 protocol (default ``dexgrasp``) as the final check. The search is deterministic for a seed: the
-file as it is; then what its own failure points at: the digits that do not touch closed 8 and
+file as it is; the file with its approach cleared, if the approach pressed the object; then
+what its own failure points at: the digits that do not touch closed 8 and
 16 deg further, a palm that does not touch moved 2 and 4 mm palmar (towards the object), and,
 when the hand pushed the object with a net force above 2 N at the instant the fixture let go
 (``release_net_force_palm_n``), the palm moved 3 and 6 mm so the object starts where the digits
@@ -53,6 +58,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 import tempfile
 import textwrap
 from dataclasses import asdict, dataclass, field, replace
@@ -85,6 +91,7 @@ class Candidate:
     thumb_post: bool = False
     reach_deg: float = 0.0             # extra flexion of ``reach_digits`` at grasp and squeeze
     reach_digits: tuple[str, ...] = ()
+    clear: bool = False                # approach cleared first (``dexgrasp plan approach``)
 
     def label(self) -> str:
         s = "file" if self.squeeze_deg is None else f"{self.squeeze_deg:g}"
@@ -92,7 +99,8 @@ class Candidate:
                 f"finger abduction x{self.abd_scale:g}, thumb_abd {self.thumb_abd_deg:+g} deg"
                 f"{', object centred between the tips' if self.centre else ''}"
                 f"{', thumb held at its grasp target' if self.thumb_post else ''}"
-                f"{_reach_label(self)}")
+                f"{_reach_label(self)}"
+                f"{', approach cleared' if self.clear else ''}")
 
 
 def _reach_label(c: Candidate) -> str:
@@ -160,6 +168,9 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
     the built-in hand) places the pads for the centring."""
     from dexgrasp.library.posture import actuator_limits_deg
     out = copy.deepcopy(data)
+    if cand.clear:       # the pregrasp opened (and the pose retreated) to clear the approach
+        from dexgrasp.grasping.approach import clear_approach
+        out, _ = clear_approach(out, kin=kin, retreat=True)
     offset = np.asarray(cand.offset_mm, float)
     if cand.centre:
         offset = offset + _centring_mm(out, cand, kin)
@@ -292,14 +303,19 @@ def dump_posture_text(data: dict, header: list[str] | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _header(text: str) -> list[str]:
-    """The file's leading comment lines, with "not yet tuned" wording updated."""
+def leading_comments(text: str) -> list[str]:
+    """The file's leading comment lines, unchanged."""
     out = []
     for ln in text.splitlines():
         if not ln.startswith("#"):
             break
         out.append(ln)
-    joined = "\n".join(out)
+    return out
+
+
+def _header(text: str) -> list[str]:
+    """The file's leading comment lines, with "not yet tuned" wording updated."""
+    joined = "\n".join(leading_comments(text))
     if "not yet\n# tuned in simulation" in joined:
         joined = joined.replace("first-guess posture (kinematic contact search, not yet\n"
                                 "# tuned in simulation)", "kinematic first guess, tuned in "
@@ -366,7 +382,9 @@ class _Evaluator:
         self.proto = get_protocol(protocol)
         self.screen = replace(self.proto, fail_fast=True)
         self.kin = kin or HandKinematics.default()
-        self.tmp = Path(tempfile.mkdtemp(prefix="dexgrasp-plan-"))
+        # candidate files; removed when the evaluator is collected (or at exit)
+        self._tmpdir = tempfile.TemporaryDirectory(prefix="dexgrasp-plan-")
+        self.tmp = Path(self._tmpdir.name)
         self.trials: list[dict] = []
         self.seen: dict[Candidate, float] = {}
         self.results: dict = {}     # screened results by candidate
@@ -419,6 +437,11 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         return res.passed
 
     done = trial(Candidate())
+    # an approach that presses the object: clear it (every later candidate builds on that)
+    first = ev.results.get(Candidate())
+    cap = ev.proto.max_approach_contact_n
+    if first is not None and cap is not None and (first.approach_contact_n or 0.0) > cap:
+        done = done or trial(Candidate(clear=True))
     # the file's own failure first: digits that do not touch close further; an object the
     # digits push away (net force at release) is placed where they push it
     short = _short_digits(ev, best)
@@ -437,14 +460,14 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     pinch = ev.data["feix"]["opposition"] == "pad" and \
         np.linalg.norm(_centring_mm(ev.data, Candidate())) < 15.0
     for sq in (12.0, 25.0):
-        done = done or trial(Candidate(sq))
+        done = done or trial(Candidate(sq, clear=best.clear))
     if pinch:   # small objects between the pads: put the object where the pads meet
         done = done or trial(replace(best, centre=True))
     if ev.data["feix"]["opposition"] != "palm":   # the worm-driven thumb as a fixed post
         done = done or trial(replace(best, thumb_post=True,
                                      squeeze_deg=max(best.squeeze_deg or 0.0, 20.0)))
     for k in (0.5, 0.0):
-        done = done or trial(Candidate(best.squeeze_deg, best.offset_mm, k))
+        done = done or trial(Candidate(best.squeeze_deg, best.offset_mm, k, clear=best.clear))
     for k in (12.0, -12.0):
         done = done or trial(replace(best, thumb_abd_deg=k))
     done = done or trial(replace(best, squeeze_deg=40.0))
@@ -478,11 +501,17 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
                 f"{len(ev.seen)} screened rollouts): {best.label()}; full-protocol result "
                 f"{'PASS' if res.passed else 'FAIL'}"
                 f"{'' if res.passed else ': ' + '; '.join(res.reasons)[:300]}.")
-        base_notes = str(data.get("notes", "")).split(" Tuned by `dexgrasp plan tune`")[0]
-        data["notes"] = base_notes + note
+        data["notes"] = _without_tune_note(data.get("notes", "")) + note
         Path(path).write_text(dump_posture_text(data, _header(ev.text)))
         out.written = str(path)
     return out
+
+
+def _without_tune_note(notes) -> str:
+    """``notes`` without an earlier ``dexgrasp plan tune`` sentence (other tools' sentences,
+    such as ``dexgrasp plan approach``'s, are kept)."""
+    return re.sub(r"\s*Tuned by `dexgrasp plan tune`.*?(?=\s*Approach cleared by|$)", "",
+                  " ".join(str(notes or "").split())).strip()
 
 
 def tune_many(paths, *, protocol="dexgrasp", budget=16, seed=0, write=False, workers=1,

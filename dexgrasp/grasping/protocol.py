@@ -15,7 +15,12 @@ The default protocol, ``dexgrasp`` (documented in grasp_library/README.md):
    ``disturb_s`` each, every one from the same grasped state, the hand holding by its motor
    layer; pass if the object stays within ``max_drift_mm`` and ``max_rotation_deg`` of its
    grasped pose (in the palm frame) in every direction.
-5. Recorded beside the physics: contacts, forces, drift, motor currents, and the analytic grasp
+5. The approach: while the palm moves in (the pregrasp stage) the hand may press the object with
+   at most ``max_approach_contact_n`` (1 N). The fixture would carry any force there, so a grasp
+   that only holds because the approach shoved the object into place (or drove the palm into
+   it with the virtual arm's 2000 N) would pass; a free object would have been knocked away.
+   ``dexgrasp plan approach`` clears an approach that fails this.
+6. Recorded beside the physics: contacts, forces, drift, motor currents, and the analytic grasp
    quality (Ferrari-Canny epsilon, L1 grasp-wrench-space volume) of the contacts.
 
 Presets for the peers' protocols: ``dexgraspbench`` (as DexGraspBench's force-closure test,
@@ -23,7 +28,9 @@ Presets for the peers' protocols: ``dexgraspbench`` (as DexGraspBench's force-cl
 closing hand can push it; then 5 cm / 15 deg from the object's pose before the grasp, 2 s per
 direction),
 ``dexgraspnet2`` (lift 20 cm with gravity on; pass if the object rises more than 3 cm) and
-``hard`` (the default with friction halved, a named world override).
+``hard`` (the default with friction halved, a named world override), and ``lenient`` (the
+default without the approach criterion: the protocol as it was before 2026-12-17, for
+comparison with earlier runs).
 """
 
 from __future__ import annotations
@@ -65,6 +72,9 @@ class Protocol:
     drift_reference: str = "grasped"   # drift and rotation measured from: "grasped" (the
     #                                    settled grasp) or "initial" (the object's planned pose
     #                                    relative to the palm, before the hand closes)
+    max_approach_contact_n: float | None = 1.0   # peak hand-object force while the palm moves
+    #                                    in [N]; None: not a criterion (a free object is judged
+    #                                    by the physics)
     fail_fast: bool = False            # stop at the first failure (screening in dexgrasp plan)
 
     def __post_init__(self):
@@ -81,15 +91,15 @@ class Protocol:
         return d
 
 
-_DEFAULT = Protocol("dexgrasp", "staged rollout; fcl self-collision and <= 1 mm penetration; "
-                    "expected contacts; m g along +-x, +-y, +-z for 1.5 s each; pass within "
-                    "2 cm and 15 deg")
+_DEFAULT = Protocol("dexgrasp", "staged rollout; the approach presses the object with <= 1 N; "
+                    "fcl self-collision and <= 1 mm penetration; expected contacts; m g along "
+                    "+-x, +-y, +-z for 1.5 s each; pass within 2 cm and 15 deg")
 PROTOCOLS = {
     "dexgrasp": _DEFAULT,
     "dexgraspbench": replace(_DEFAULT, name="dexgraspbench", max_drift_mm=50.0, disturb_s=2.0,
                              max_penetration_mm=10.0, check_contacts=False,
                              check_self_collision=False, release="start",
-                             drift_reference="initial",
+                             drift_reference="initial", max_approach_contact_n=None,
                              description="DexGraspBench: the object free (no fixture, gravity "
                                          "off) while the hand closes; m g along six "
                                          "directions for 2 s, pass within 5 cm and 15 deg of "
@@ -97,11 +107,15 @@ PROTOCOLS = {
                                          "penetration"),
     "dexgraspnet2": replace(_DEFAULT, name="dexgraspnet2", lift_m=0.20, gravity=True,
                             check_contacts=False, check_self_collision=False,
-                            max_penetration_mm=1e9,
+                            max_penetration_mm=1e9, max_approach_contact_n=None,
                             description="DexGraspNet 2.0: grasp, lift 20 cm with gravity; pass "
                                         "if the object rises more than 3 cm"),
     "hard": replace(_DEFAULT, name="hard", world_overrides=(("friction", 0.4),),
                     description="the dexgrasp protocol with friction halved (0.8 -> 0.4)"),
+    "lenient": replace(_DEFAULT, name="lenient", max_approach_contact_n=None,
+                       description="the dexgrasp protocol without the approach criterion (the "
+                                   "fixture carries what the approach presses), as before "
+                                   "2026-12-17"),
 }
 
 

@@ -96,13 +96,38 @@ def _collision_pairs(spec):
     return hit[1]
 
 
+def _urdf_cache_root() -> Path:
+    """Where generated hand URDFs are kept: ``$DEXGRASP_CACHE/urdf`` (default
+    ``<tempdir>/dexgrasp-cache/urdf``), one folder per content key, shared by every process."""
+    base = os.environ.get("DEXGRASP_CACHE") or Path(tempfile.gettempdir()) / "dexgrasp-cache"
+    return Path(base) / "urdf"
+
+
 def _cached_urdf(spec) -> Path:
-    key = hashlib.sha1(repr((spec.path, spec.raw.data, SIM_INERTIA_FLOOR)).encode()
+    """The hand's URDF for PyBullet, written once per content: the key hashes the spec, the
+    inertia floor and the source of the URDF and mesh writers, so an edit to any of them gets
+    a new folder; a folder is completed under a temporary name and renamed into place, so
+    concurrent workers never read a half-written one (and no folder is left per process)."""
+    from dexgrasp.hand import geometry, urdf
+    src = b"".join(Path(m.__file__).read_bytes() for m in (geometry, urdf))
+    key = hashlib.sha1(repr((spec.path, spec.raw.data, SIM_INERTIA_FLOOR)).encode() + src
                        ).hexdigest()[:16]
-    if key not in _URDF_CACHE or not _URDF_CACHE[key].exists():
-        from dexgrasp.hand.urdf import write_urdf
-        d = Path(tempfile.mkdtemp(prefix=f"dexgrasp-urdf-{key}-"))
-        _URDF_CACHE[key] = write_urdf(spec, d, inertia_floor=SIM_INERTIA_FLOOR)
+    hit = _URDF_CACHE.get(key)
+    if hit is not None and hit.exists():
+        return hit
+    root = _urdf_cache_root()
+    final = root / key
+    name = "dexlink"
+    if not (final / f"{name}.urdf").exists():
+        import shutil
+        root.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{key}-", dir=root))
+        urdf.write_urdf(spec, tmp, name=name, inertia_floor=SIM_INERTIA_FLOOR)
+        try:
+            os.rename(tmp, final)
+        except OSError:               # another process finished first: use its folder
+            shutil.rmtree(tmp, ignore_errors=True)
+    _URDF_CACHE[key] = final / f"{name}.urdf"
     return _URDF_CACHE[key]
 
 

@@ -4,7 +4,7 @@
 feix: {id: 9, name: Palmar Pinch, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
 object: aaa_battery
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-36.01, -79.96, -113.28]
+  position_mm: [-36.52, -78.62, -115.22]
   rpy_deg: [-17.1, -53.6, -69.1]
 approach:
   offset_mm: [-40, 0, 0]
@@ -26,4 +26,6 @@ notes: >-
   ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0
   of ['index_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
   disturbance +x: object aaa_battery flung away; disturbance -x: object aaa_battery flung
-  away; disturbance +y: .
+  away; disturbance +y: . Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm
+  0.5 mm; closest +0.7 mm before, +2.5 mm after): moved the grasp pose 2.4 mm back along the
+  approach.

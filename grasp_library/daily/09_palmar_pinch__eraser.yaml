@@ -10,9 +10,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 8.26, index_pip: 62.24}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 39.24, index_mcp: 20.26, index_pip: 74.24}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 36.06, middle_pip: 27.86, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 8.26, index_pip: 62.24, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 39.24, index_mcp: 20.26, index_pip: 74.24, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -20,4 +20,6 @@ notes: >-
   Feix #9 Palmar Pinch adapted from 09_palmar_pinch.yaml (coin_us_quarter) to eraser by
   `dexgrasp plan adapt`: palm moved 10.4 mm along its normal, backed off 10 mm to clear the
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.8, 'index': 1.04} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.9 mm before, +2.5 mm
+  after): opened the pregrasp middle x0.33.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 2.67, index_mcp: 4, index_pip: 30, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 9.3, index_mcp: 8.59, index_pip: 64.72}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 21.3, index_mcp: 20.59, index_pip: 76.72}}
 expected_contacts:
@@ -20,4 +20,5 @@ notes: >-
   Feix #9 Palmar Pinch adapted from 09_palmar_pinch.yaml (coin_us_quarter) to hex_nut_m8 by
   `dexgrasp plan adapt`: palm moved -0.8 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 0.28, 'index': 1.12} (1 = the template's grasp, 1.8 = never touched);
-  squeeze 12 deg past contact.
+  squeeze 12 deg past contact. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm,
+  palm 0.5 mm; closest +1.3 mm before, +2.5 mm after): opened the pregrasp thumb x0.45.

@@ -4,15 +4,15 @@
 feix: {id: 9, name: Palmar Pinch, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
 object: usb_stick
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-35.61, -86.48, -100.88]
+  position_mm: [-36.06, -85.29, -102.6]
   rpy_deg: [-17.1, -53.6, -69.1]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 8.43, index_pip: 63.48}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 28.43, index_pip: 83.48}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 29.75, middle_pip: 22.99, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 8.43, index_pip: 63.48, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 28.43, index_pip: 83.48, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -26,4 +26,7 @@ notes: >-
   at its grasp target; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object
   (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal'] touch the
   object (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: object usb_stick
-  flung away; disturbance -x: object usb_stick flung away; disturbance +y: obje.
+  flung away; disturbance -x: object usb_stick flung away; disturbance +y: obje. Approach
+  cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -4.5 mm before,
+  +2.5 mm after): opened the pregrasp middle x0.27; moved the grasp pose 2.1 mm back along the
+  approach.

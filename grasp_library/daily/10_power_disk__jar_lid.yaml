@@ -4,13 +4,13 @@
 feix: {id: 10, name: Power Disk, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: jar_lid
 hand_pose:            # the palm frame in the object frame
-  position_mm: [84.1, -1.0, -20.6]
+  position_mm: [84.1, -1.0, -23.5]
   rpy_deg: [0.0, -90.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 42.0, thumb_cmc: 90, index_abd: 25, index_mcp: 10, middle_abd: 8, middle_mcp: 10, ring_abd: 8, ring_mcp: 10, little_abd: 25, little_mcp: 10}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 42.0, thumb_cmc: 90, index_abd: 25, index_mcp: 10, middle_abd: 8, middle_mcp: 8.2, ring_abd: 8, ring_mcp: 6.68, little_abd: 25, little_mcp: 8.64}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 38.84, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 25.55, index_pip: 85.44, middle_mcp: 16.5, middle_pip: 89.0, ring_mcp: 13.59, ring_pip: 62.1, little_mcp: 17.87, little_pip: 83.71, thumb_abd: 42.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 13.84, thumb_mcp: 25.0, thumb_ip: 80.0, index_mcp: 50.55, index_pip: 89.02, middle_mcp: 41.5, middle_pip: 89.02, ring_mcp: 38.59, ring_pip: 87.1, little_mcp: 42.87, little_pip: 89.02}}
 expected_contacts:
@@ -23,4 +23,6 @@ notes: >-
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
   tune` (protocol dexgrasp, seed 4, 6 screened rollouts): squeeze file deg, offset (3.0, -1.0,
   8.4) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: penetration 2.17
-  mm > 1 mm.
+  mm > 1 mm. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest
+  -2.4 mm before, +0.5 mm after): opened the pregrasp middle x0.82, ring x0.67, little x0.86;
+  moved the grasp pose 2.9 mm back along the approach.

@@ -10,9 +10,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 2.54, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 32.1, index_pip: 51.08}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 2.54, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 57.1, index_pip: 76.08}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.02, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 43.31, middle_pip: 33.47, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 2.54, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 32.1, index_pip: 51.08, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 2.54, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 57.1, index_pip: 76.08, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
@@ -26,4 +26,6 @@ notes: >-
   VF1: 0 of ['thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object (none;
   digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_proximal', 'index_middle',
   'index_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
-  disturbance +x: object key flung away;.
+  disturbance +x: object key flung away;. Approach cleared by `dexgrasp plan approach` (margin
+  2.5 mm, palm 0.5 mm; closest +1.0 mm before, +2.5 mm after): opened the pregrasp thumb
+  x0.02, middle x0.39.

@@ -10,9 +10,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 3.5, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 33.3, index_pip: 52.96}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 15.5, index_mcp: 45.3, index_pip: 64.96}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 50.59, middle_pip: 39.09, ring_abd: 0.0, ring_mcp: 45.27, ring_pip: 34.98, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 3.5, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 33.3, index_pip: 52.96, middle_mcp: 110.0, middle_pip: 85.0, ring_mcp: 110.0, ring_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 15.5, index_mcp: 45.3, index_pip: 64.96, middle_mcp: 110.0, middle_pip: 85.0, ring_mcp: 110.0, ring_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
@@ -20,4 +20,6 @@ notes: >-
   Feix #16 Lateral adapted from 16_lateral.yaml (prim_card) to ruler by `dexgrasp plan adapt`:
   palm moved 108.0 mm along its normal, backed off 43 mm to clear the pregrasp; auto-grasp
   closing fraction per digit {'thumb': 1.8, 'index': 1.8} (1 = the template's grasp, 1.8 =
-  never touched); squeeze 12 deg past contact.
+  never touched); squeeze 12 deg past contact. Approach cleared by `dexgrasp plan approach`
+  (margin 2.5 mm, palm 0.5 mm; closest +1.0 mm before, +2.5 mm after): opened the pregrasp
+  middle x0.46, ring x0.41.

@@ -10,9 +10,9 @@ approach:
   offset_mm: [0, 0, -40]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7, thumb_cmc: 10.0, thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 5.0, index_pip: 0.0, middle_mcp: 5.0, middle_pip: 0.0, ring_mcp: 5.0, ring_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 32.0, thumb_ip: 12.0, index_mcp: 17.0, index_pip: 12.0, middle_mcp: 17.0, middle_pip: 12.0, ring_mcp: 17.0, ring_pip: 12.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 27.52, little_pip: 21.27}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7, thumb_cmc: 10.0, thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 5.0, index_pip: 0.0, middle_mcp: 5.0, middle_pip: 0.0, ring_mcp: 5.0, ring_pip: 0.0, little_mcp: 110.0, little_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 32.0, thumb_ip: 12.0, index_mcp: 17.0, index_pip: 12.0, middle_mcp: 17.0, middle_pip: 12.0, ring_mcp: 17.0, ring_pip: 12.0, little_mcp: 110.0, little_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal], min: 3, min_digits: 3}
@@ -26,4 +26,6 @@ notes: >-
   FAIL: VF1: 0 of ['thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object
   (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_middle',
   'index_distal', 'middle_middle', 'middle_distal', 'ring_middle', 'ring_distal'] touch the
-  object (none; digits none), need 3 link(s) on 3 di.
+  object (none; digits none), need 3 link(s) on 3 di. Approach cleared by `dexgrasp plan
+  approach` (margin 2.5 mm, palm 0.5 mm; closest +0.7 mm before, +2.5 mm after): opened the
+  pregrasp little x0.25.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -2.5, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 2.18, index_mcp: 4, index_pip: 30, middle_abd: -2.5, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 32.0, thumb_cmc: 0.0, thumb_mcp: 8.34, thumb_ip: 0.0, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 11.11, middle_pip: 49.66}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 33.34, thumb_ip: 25.0, middle_mcp: 36.11, middle_pip: 74.66}}
 expected_contacts:
@@ -25,4 +25,6 @@ notes: >-
   0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: disturbance +x:
   drift 3.1 mm, rot 24.1 deg; disturbance -x: drift 3.0 mm, rot 23.8 deg; disturbance +y:
   drift 4.6 mm, rot 15.5 deg; disturbance -y: drift 3.2 mm, rot 37.5 deg; disturbance +z:
-  drift 4.0 mm, rot 19.1 deg; disturbance -z: drift 5.7 mm, rot 16.9 deg.
+  drift 4.0 mm, rot 19.1 deg; disturbance -z: drift 5.7 mm, rot 16.9 deg. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +1.2 mm before, +2.5 mm
+  after): opened the pregrasp thumb x0.36.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -1.25, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 0.56, index_mcp: 4, index_pip: 30, middle_abd: -1.25, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 32.0, thumb_cmc: 0.0, thumb_mcp: 7.3, thumb_ip: 0.0, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 11.61, middle_pip: 51.94}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 32.3, thumb_ip: 25.0, middle_mcp: 36.61, middle_pip: 76.94}}
 expected_contacts:
@@ -25,4 +25,6 @@ notes: >-
   thumb_abd +0 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal', 'thumb_proximal']
   touch the object (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: drift
   3.4 mm, rot 51.6 deg; disturbance -x: drift 7.9 mm, rot 62.6 deg; disturbance +y: drift 4.3
-  mm, rot 52.0 deg; disturbance -y: drift 44.9 mm, rot 145.4 deg; disturban.
+  mm, rot 52.0 deg; disturbance -y: drift 44.9 mm, rot 145.4 deg; disturban. Approach cleared
+  by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.7 mm before, +2.5 mm
+  after): opened the pregrasp thumb x0.09.

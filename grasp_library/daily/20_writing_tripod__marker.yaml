@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 6, index_mcp: 4, index_pip: 30, middle_abd: -2.5, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 32.0, thumb_mcp: 1.83, index_mcp: 4, index_pip: 30, middle_abd: -2.5, middle_mcp: 8, middle_pip: 35.6, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 32.0, thumb_cmc: 0.0, thumb_mcp: 8.18, thumb_ip: 0.0, index_mcp: 10.1, index_pip: 75.8, middle_mcp: 9.85, middle_pip: 43.96}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 20.18, middle_mcp: 21.85, middle_pip: 55.96}}
 expected_contacts:
@@ -20,4 +20,6 @@ notes: >-
   Feix #20 Writing Tripod adapted from 20_writing_tripod.yaml (prim_rod_pen) to marker by
   `dexgrasp plan adapt`: palm moved 4.6 mm along its normal, backed off 1 mm to clear the
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.68, 'middle': 0.88} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +1.1 mm before, +2.5 mm
+  after): opened the pregrasp thumb x0.31.

@@ -4,7 +4,7 @@
 feix: {id: 20, name: Writing Tripod, category: precision, opposition: side, virtual_fingers: "3", thumb: abducted}
 object: pencil
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-76.32, -88.83, -66.59]
+  position_mm: [-78.21, -88.2, -66.51]
   rpy_deg: [-49.7, 2.2, -18.3]
 approach:
   offset_mm: [-40, 0, 0]
@@ -25,4 +25,6 @@ notes: >-
   thumb_abd +0 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal', 'thumb_proximal']
   touch the object (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: drift
   3.5 mm, rot 59.1 deg; disturbance -x: drift 8.6 mm, rot 43.9 deg; disturbance +y: drift 4.2
-  mm, rot 60.5 deg; disturbance -y: drift 4.8 mm, rot 62.3 deg; disturbance.
+  mm, rot 60.5 deg; disturbance -y: drift 4.8 mm, rot 62.3 deg; disturbance. Approach cleared
+  by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.5 mm before, +2.5 mm
+  after): moved the grasp pose 2.0 mm back along the approach.

@@ -1,16 +1,16 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
 # Feix #5 Light Tool: kinematic first guess, tuned in simulation by
 # `dexgrasp plan tune`. Frames and units: grasp_library/README.md.
-feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: (1)}
+feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: "(1)"}
 object: prim_tool_handle
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-26.1, -96.04, -16.89]
+  position_mm: [-29.05, -96.04, -16.89]
   rpy_deg: [-80.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 6.25}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 56.9, index_mcp: 93.9, index_pip: 89, middle_mcp: 76.4, middle_pip: 89, ring_mcp: 42.9, ring_pip: 89, little_mcp: 25.2, little_pip: 81.9}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 16.9, thumb_mcp: 40.0, thumb_ip: 40.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 116.4, middle_pip: 89.02, ring_mcp: 82.9, ring_pip: 89.02, little_mcp: 65.2, little_pip: 89.02}}
 expected_contacts:
@@ -26,4 +26,6 @@ notes: >-
   offset (4.0, 0.0, -4.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result
   FAIL: VF1: 0 of ['palm'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
   disturbance +x: drift 3.2 mm, rot 15.2 deg; disturbance -x: drift 3.2 mm, rot 15.2 deg;
-  disturbance +z: drift 3.2 mm, rot 15.2 deg.
+  disturbance +z: drift 3.2 mm, rot 15.2 deg. Approach cleared by `dexgrasp plan approach`
+  (margin 2.5 mm, palm 0.5 mm; closest -2.7 mm before, +0.5 mm after): opened the pregrasp
+  little x0.63; moved the grasp pose 3.0 mm back along the approach.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.56, index_abd: -0.0, index_mcp: 4.26, index_pip: 6.8, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 2.7, index_mcp: 30.9, index_pip: 49.2}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 42.7, thumb_mcp: 40.0, thumb_ip: 40.0, index_mcp: 70.9, index_pip: 89.02}}
 expected_contacts:
@@ -23,3 +23,5 @@ notes: >-
   mm of the object at the grasp keyframe: index_middle, index_proximal, thumb_distal. Tuned by
   `dexgrasp plan tune` (protocol dexgrasp, seed 0, 9 screened rollouts): squeeze 40 deg,
   offset (4.0, 0.0, 0.0) mm, finger abduction x0, thumb_abd +0 deg; full-protocol result PASS.
+  Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -25.9 mm
+  before, +2.5 mm after): opened the pregrasp thumb x0.34, index x0.15.

@@ -10,8 +10,8 @@ approach:
   offset_mm: [0, 0, -40]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 0.8, middle_mcp: 0.8, ring_mcp: 0.8, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7, index_mcp: 5.0, middle_mcp: 5.0, ring_mcp: 5.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 15.7, thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 25.0, index_pip: 20.0, middle_mcp: 25.0, middle_pip: 20.0, ring_mcp: 25.0, ring_pip: 20.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
@@ -24,4 +24,6 @@ notes: >-
   keyframe: index_distal, middle_distal, ring_distal, thumb_distal. Tuned by `dexgrasp plan
   tune` (protocol dexgrasp, seed 1, 4 screened rollouts): squeeze 20 deg, offset (0.0, 0.0,
   0.0) mm, finger abduction x1, thumb_abd +0 deg, thumb held at its grasp target; full-
-  protocol result PASS.
+  protocol result PASS. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
+  mm; closest -26.1 mm before, +2.5 mm after): opened the pregrasp index x0.16, middle x0.16,
+  ring x0.16.

@@ -4,7 +4,7 @@
 feix: {id: 22, name: Parallel Extension, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: adducted}
 object: prim_plate
 hand_pose:            # the palm frame in the object frame
-  position_mm: [15.0, -144.3, 89.9]
+  position_mm: [15.0, -147.01, 88.33]
   rpy_deg: [-180.0, -30.0, 90.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -28,4 +28,6 @@ notes: >-
   VF1: 0 of ['thumb_distal', 'thumb_proximal'] touch the object (none; digits none), need 1
   link(s) on 1 digit(s); VF2: 0 of ['index_middle', 'index_distal', 'middle_middle',
   'middle_distal', 'ring_middle', 'ring_distal', 'little_middle', 'little_distal'] touch the
-  object (none; digits none), need 4 l.
+  object (none; digits none), need 4 l. Approach cleared by `dexgrasp plan approach` (margin
+  2.5 mm, palm 0.5 mm; closest -0.6 mm before, +2.5 mm after): moved the grasp pose 3.1 mm
+  back along the approach.

@@ -4,7 +4,7 @@
 feix: {id: 25, name: Lateral Tripod, category: intermediate, opposition: side, virtual_fingers: "3", thumb: abducted}
 object: prim_rod_pen
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-76.1, -88.9, -66.6]
+  position_mm: [-78.45, -88.12, -66.5]
   rpy_deg: [-49.7, 2.2, -18.3]
 approach:
   offset_mm: [-40, 0, 0]
@@ -23,4 +23,6 @@ notes: >-
   tuned in simulation. Kinematic search: links within 1 mm of the object at the grasp
   keyframe: index_distal, middle_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol
   dexgrasp, seed 1, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger
-  abduction x0.5, thumb_abd +0 deg; full-protocol result PASS.
+  abduction x0.5, thumb_abd +0 deg; full-protocol result PASS. Approach cleared by `dexgrasp
+  plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.0 mm before, +2.5 mm after): moved
+  the grasp pose 2.5 mm back along the approach.

@@ -4,7 +4,7 @@
 feix: {id: 30, name: Palmar, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted}
 object: prim_plate
 hand_pose:            # the palm frame in the object frame
-  position_mm: [60.0, -43.0, -17.6]
+  position_mm: [60.0, -43.0, -21.5]
   rpy_deg: [-45.0, -90.0, -45.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -28,4 +28,6 @@ notes: >-
   VF1: 0 of ['palm', 'thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object
   (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_proximal',
   'index_middle', 'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal',
-  'ring_proximal', 'ring_middle', 'ring_distal'.
+  'ring_proximal', 'ring_middle', 'ring_distal'. Approach cleared by `dexgrasp plan approach`
+  (margin 2.5 mm, palm 0.5 mm; closest -3.4 mm before, +0.5 mm after): moved the grasp pose
+  3.9 mm back along the approach.

@@ -4,15 +4,15 @@
 feix: {id: 32, name: Ventral, category: intermediate, opposition: side, virtual_fingers: "2", thumb: adducted}
 object: prim_stick
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-8.18, -95.24, -189.22]
+  position_mm: [-6.27, -91.04, -196.55]
   rpy_deg: [24.7, -57.8, -114.5]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 110, middle_pip: 85, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 30.5, index_pip: 48.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 55.5, index_pip: 73.7}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 21.52, index_pip: 34.33, middle_abd: -0.0, middle_mcp: 32.92, middle_pip: 25.44, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 30.5, index_pip: 48.7, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 55.5, index_pip: 73.7, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
@@ -23,4 +23,6 @@ notes: >-
   tune` (protocol dexgrasp, seed 1, 9 screened rollouts): squeeze 25 deg, offset (0.0, 0.0,
   0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: disturbance +y:
   drift 30.5 mm, rot 18.6 deg; disturbance +z: drift 46.3 mm, rot 29.4 deg; disturbance -z:
-  object prim_stick flung away.
+  object prim_stick flung away. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm,
+  palm 0.5 mm; closest -43.7 mm before, +2.6 mm after): opened the pregrasp index x0.77,
+  middle x0.30; moved the grasp pose 8.7 mm back along the approach.

@@ -20,7 +20,7 @@ PARAMS = {
     "library": (str, "grasp_library/feix", "posture folder (relative to the repository)"),
     "files": (list, [], "posture files to run (default: every *.yaml in the folder)"),
     "protocol": (str, "dexgrasp", "validation protocol: dexgrasp, dexgraspbench, dexgraspnet2, "
-                                  "hard"),
+                                  "hard, lenient"),
     "render": (bool, True, "save a picture of each grasped state"),
     "image_px": (int, 240, "picture size [px]", 64, 1024),
     "pose_noise_mm": (float, 0.0, "std of a Gaussian shift of the palm [mm] per palm axis, for "
