@@ -213,7 +213,7 @@ def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_
     """A copy of raw posture mapping ``data`` whose approach keeps ``margin_mm`` (the palm
     ``palm_margin_mm``) from the object where opening the digits (and, with ``retreat``,
     moving the grasp pose back) can do it, and what was done (module docstring)."""
-    from dexgrasp.grasping.plan import _rpy_matrix, effective_actuators
+    from dexgrasp.grasping.plan import effective_actuators, shift_palm
     from dexgrasp.library.posture import actuator_limits_deg
     kin, hc = _defaults(kin, hc)
     lim = actuator_limits_deg()
@@ -227,7 +227,8 @@ def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_
             shape = _open(shape, digit, scale, lim)
             opened[digit] = scale
     back = 0.0
-    stuck = _sweep(sw, shape).hits(margin_mm, palm_margin_mm)
+    opened_sweep = _sweep(sw, shape)
+    stuck = opened_sweep.hits(margin_mm, palm_margin_mm)
     if retreat and stuck:
         def ok(r):
             return all(d >= (palm_margin_mm if ln == "palm" else margin_mm)
@@ -235,7 +236,7 @@ def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_
         hi = max_retreat_mm * 1e-3
         if ok(hi):
             back = _bisect(lambda r: not ok(r), 0.0, hi)[1]
-    after = _sweep(sw, shape, back)
+    after = _sweep(sw, shape, back) if back > 0.0 else opened_sweep
     out = copy.deepcopy(data)
     changed = [n for n in ACTUATOR_NAMES if abs(shape[n] - pre[n]) > 1e-9]
     if changed:
@@ -246,10 +247,7 @@ def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_
         for n in changed:
             out["keyframes"][0]["actuators_deg"][n] = float(shape[n])
     if back > 0.0:
-        hp = out["hand_pose"]
-        R = _rpy_matrix(hp.get("rpy_deg", [0, 0, 0]))
-        hp["position_mm"] = [round(float(v), 2) for v in np.asarray(hp["position_mm"], float)
-                             + R @ (_unit(sw.offset) * back * 1e3)]
+        shift_palm(out, _unit(sw.offset) * back * 1e3)
     fix = ApproachFix(before, after, opened, back * 1e3,
                       tuple(after.hits(margin_mm, palm_margin_mm)))
     if changed or back > 0.0:

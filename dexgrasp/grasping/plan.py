@@ -163,6 +163,14 @@ def _closing_dirs(data) -> dict[str, float]:
     return out
 
 
+def shift_palm(data: dict, offset_mm) -> None:
+    """Move raw posture ``data``'s ``hand_pose`` by ``offset_mm`` in the palm's own frame."""
+    hp = data["hand_pose"]
+    R = _rpy_matrix(hp.get("rpy_deg", [0, 0, 0]))
+    hp["position_mm"] = [round(float(v), 2) for v in
+                         np.asarray(hp["position_mm"], float) + R @ np.asarray(offset_mm, float)]
+
+
 def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
     """A copy of the raw posture mapping (file units) with ``cand`` applied; ``kin`` (default
     the built-in hand) places the pads for the centring."""
@@ -175,10 +183,7 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
     if cand.centre:
         offset = offset + _centring_mm(out, cand, kin)
     if np.any(offset):
-        hp = out["hand_pose"]
-        R = _rpy_matrix(hp.get("rpy_deg", [0, 0, 0]))
-        hp["position_mm"] = [round(float(v), 2) for v in
-                             np.asarray(hp["position_mm"], float) + R @ offset]
+        shift_palm(out, offset)
     if cand.abd_scale != 1.0:
         for kf in out["keyframes"]:
             for n in list(kf["actuators_deg"]):
