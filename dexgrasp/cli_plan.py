@@ -7,6 +7,7 @@ import json
 
 import click
 
+from dexgrasp.grasping.approach import DEFAULT_MARGIN_MM, PALM_MARGIN_MM
 from dexgrasp.grasping.protocol import PROTOCOLS
 
 __all__ = ["plan_group"]
@@ -204,9 +205,12 @@ def plan_pad(files, dst_spec, seed, write, as_json):
 
 @plan_group.command("approach")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
-@click.option("--margin-mm", default=2.5, show_default=True, type=click.FloatRange(0, 20),
-              help="Clearance every digit link keeps from the object along the approach [mm].")
-@click.option("--palm-margin-mm", default=0.5, show_default=True, type=click.FloatRange(0, 20),
+@click.option("--margin-mm", default=DEFAULT_MARGIN_MM, show_default=True,
+              type=click.FloatRange(0, 20),
+              help="Clearance every digit link keeps from the object along the approach [mm], "
+                   "beyond the object's measured PyBullet envelope.")
+@click.option("--palm-margin-mm", default=PALM_MARGIN_MM, show_default=True,
+              type=click.FloatRange(0, 20),
               help="Clearance the palm keeps [mm] (a palm grasp lands it on the object).")
 @click.option("--samples", default=21, show_default=True, type=click.IntRange(2, 1000),
               help="Palm positions checked along the approach path, both ends included.")

@@ -19,10 +19,12 @@ from dexgrasp.grasping.approach import (
     _sweep,
     _Sweeper,
     clear_approach,
+    object_envelope_mm,
     sweep_approach,
 )
-from dexgrasp.grasping.check import _hand_collision
+from dexgrasp.grasping.check import _hand_collision, _object_mesh, object_collision_parts
 from dexgrasp.grasping.plan import _default_kin, _rpy_matrix, effective_actuators
+from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import actuator_limits_deg, library_dir, load_posture
 
 LIB = library_dir()
@@ -127,3 +129,46 @@ def test_cli_reports_writes_and_exits_by_what_is_left(tmp_path, capsys):
     bad.write_text(PINCH.read_text().replace("coin_us_quarter", "no_such_object"))
     assert main(["plan", "approach", str(bad)]) == 2
     assert "no_such_object" in capsys.readouterr().err
+
+
+def _pybullet_gap_mm(name: str, gap_mm: float) -> float:
+    """PyBullet's closest distance [mm] from object ``name`` (contact properties as the check
+    sets them) to a 10 mm box placed ``gap_mm`` beyond the object's +x extent (a box keeps
+    its margin inside, so it adds none)."""
+    import pybullet as p
+
+    from dexgrasp.objects.catalog import object_urdf
+    from dexgrasp.sim.world import World
+    w = World()
+    try:
+        body = p.loadURDF(str(object_urdf(name)), [0, 0, 0], physicsClientId=w.cid)
+        w.set_contact_properties(body, [-1])
+        x = float(_object_mesh(name).bounds[1][0]) + gap_mm * 1e-3 + 0.005
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=[0.005] * 3, physicsClientId=w.cid)
+        probe = p.createMultiBody(0, col, basePosition=[x, 0, 0], physicsClientId=w.cid)
+        return 1e3 * min(c[8] for c in p.getClosestPoints(body, probe, 0.05,
+                                                          physicsClientId=w.cid))
+    finally:
+        w.close()
+
+
+@pytest.mark.parametrize("name", ["prim_cylinder_large", "spray_can"])
+def test_object_envelope_is_what_pybullet_adds(name):
+    """The envelope (measured with sphere probes) agrees with an independent box probe: a
+    one-part cylinder touches at its surface plus the world's 0.1 mm margin; the spray can's
+    two parts make a Bullet compound whose parts keep Bullet's 1 mm, 0.9 mm more."""
+    from dexgrasp.sim.world import WorldConfig
+    env = object_envelope_mm(name)
+    assert env == (0.9 if len(object_collision_parts(name)) > 1 else 0.0)
+    seen = 3.0 - _pybullet_gap_mm(name, 3.0)     # how much earlier PyBullet touches [mm]
+    assert seen == pytest.approx(1e3 * WorldConfig().collision_margin_m + env, abs=0.05)
+
+
+def test_sweep_counts_the_envelope():
+    """The sweep's distance is python-fcl's less the envelope: the same palm pose reads 0.9 mm
+    closer to the two-part spray can than python-fcl measures."""
+    data = _data(LIB.parent / "daily" / "01_large_diameter__spray_can.yaml")
+    sw = _Sweeper(data, _default_kin(), _hand_collision(_default_kin().spec), 2)
+    fk = sw.kin.forward_actuators(np.radians([_pregrasp_deg(data)[n] for n in ACTUATOR_NAMES]))
+    raw = 1e3 * sw.hc.clearance("palm", fk["palm"], sw.mesh, sw._object_in_palm(1.0, 0.0))
+    assert sw.links(_pregrasp_deg(data), ["palm"])["palm"][0] == pytest.approx(raw - 0.9)

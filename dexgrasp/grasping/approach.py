@@ -27,14 +27,23 @@ keeps ``margin`` from the object:
   direction by the smallest distance (bisection, up to ``max_retreat_mm``) that clears them.
   That changes the grasp, so it is opt-in; without it they are listed as ``blocked``.
 
-Deterministic; no physics. Judge the edited file with ``dexgrasp library check`` (both
-protocols) since a digit that used to press the fixed object may have been what held it.
+The distances are python-fcl's less the object's extra contact envelope in PyBullet
+(:func:`object_envelope_mm`, measured with a probe): an object of several convex parts is a
+Bullet compound shape, whose parts keep Bullet's default 1 mm margin
+(``changeDynamics(collisionMargin=...)`` only reaches a single-shape base), so PyBullet makes it
+touch 0.9 mm earlier than a one-part object at ``WorldConfig.collision_margin_m`` (some
+one-part meshes measure the same); the margins below hold for objects it models as given.
+
+Deterministic; no dynamics (the envelope is a PyBullet closest-point query). Judge the edited
+file with ``dexgrasp library check`` (both protocols) since a digit that used to press the
+fixed object may have been what held it.
 """
 
 from __future__ import annotations
 
 import copy
 import math
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -42,13 +51,16 @@ import numpy as np
 from dexgrasp.hand.names import ACTUATOR_NAMES, LINK_NAMES
 
 __all__ = ["ApproachSweep", "ApproachFix", "sweep_approach", "clear_approach",
-           "DEFAULT_MARGIN_MM", "PALM_MARGIN_MM", "DEFAULT_SAMPLES", "FLEXION"]
+           "object_envelope_mm", "DEFAULT_MARGIN_MM", "PALM_MARGIN_MM", "DEFAULT_SAMPLES",
+           "FLEXION"]
 
-#: clearance kept between every digit link and the object along the approach [mm]: more than
-#: PyBullet's contact envelope, since the digits are multibody links whose convex shapes keep
-#: Bullet's 1 mm margin (``WorldConfig.collision_margin_m``): #20's thumb pad took 63 N from the
-#: pen at a python-fcl gap of 1.99 mm, so 2 mm of envelope plus 0.5 mm
-DEFAULT_MARGIN_MM = 2.5
+#: clearance kept between every digit link and the object along the approach [mm]: the digits
+#: are multibody links whose convex shapes keep Bullet's 1 mm margin (``WorldConfig.
+#: collision_margin_m`` does not reach them), the object its 0.1 mm (plus
+#: :func:`object_envelope_mm`), and 0.5 mm to spare. Measured: #20's thumb pad took 63 N from
+#: the pen (envelope 0.9 mm) at a python-fcl gap of 1.99 mm (1 + 0.1 + 0.9 = 2.0 mm), while
+#: #4's thumb and #15's fingers at 2.0 mm from one-part objects stay untouched
+DEFAULT_MARGIN_MM = 1.6
 #: clearance kept by the palm [mm]: in a palm-opposition grasp it is meant to land on the
 #: object at the end of the approach, but not to be driven into it (the palm is the base body,
 #: whose margin is 0.1 mm: #3 and #30 retreated to 0.5 mm arrive without contact)
@@ -57,6 +69,8 @@ PALM_MARGIN_MM = 0.5
 DEFAULT_SAMPLES = 21
 #: largest retreat of the grasp pose along the approach direction with ``retreat=True`` [mm]
 MAX_RETREAT_MM = 30.0
+#: the file's precision on positions and angles (0.01 mm / 0.01 deg) as a distance [mm]
+FILE_TOL_MM = 0.01
 _BISECT = 12            # bisection steps: 2^-12 of the range
 
 #: the flexion actuators of each digit, opened to clear a digit
@@ -65,17 +79,20 @@ FLEXION = {"thumb": ("thumb_cmc", "thumb_mcp", "thumb_ip"),
 
 
 class ApproachSweep(NamedTuple):
-    """Per link the smallest signed distance to the object over the path [mm] and where on
-    the path (0 = start, 1 = grasp pose) it occurs; ``min_mm`` over all links."""
+    """Per link the smallest signed distance to the object over the path [mm] (python-fcl's,
+    less :func:`object_envelope_mm`) and where on the path (0 = start, 1 = grasp pose) it
+    occurs; ``min_mm`` over all links."""
 
     min_mm: float
     links: dict            # {link: (distance_mm, path_fraction)}
 
     def hits(self, margin_mm: float = DEFAULT_MARGIN_MM,
              palm_margin_mm: float = PALM_MARGIN_MM) -> list[str]:
-        """Links closer to the object than their margin somewhere on the path."""
+        """Links closer to the object than their margin somewhere on the path (less
+        :data:`FILE_TOL_MM`, so a pose cleared exactly to the margin and written at the file's
+        0.01 mm precision is not flagged again)."""
         return [ln for ln, (d, _) in self.links.items()
-                if d < (palm_margin_mm if ln == "palm" else margin_mm)]
+                if d < (palm_margin_mm if ln == "palm" else margin_mm) - FILE_TOL_MM]
 
 
 class ApproachFix(NamedTuple):
@@ -97,6 +114,75 @@ class ApproachFix(NamedTuple):
                 "opened": {k: round(v, 4) for k, v in self.opened.items()},
                 "retreat_mm": round(self.retreat_mm, 2), "blocked": list(self.blocked),
                 "before": r(self.before), "after": r(self.after)}
+
+
+#: probe sphere radius [m] and the python-fcl gap it is placed at [m], for
+#: :func:`object_envelope_mm`
+_PROBE_R_M, _PROBE_GAP_M = 5e-3, 3e-3
+
+
+def _probe_directions() -> np.ndarray:
+    """The 26 unit directions of a cube's faces, edges and corners."""
+    d = np.array([(x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1)
+                  if (x, y, z) != (0, 0, 0)], float)
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
+@lru_cache(maxsize=256)
+def object_envelope_mm(name: str, collision_margin_m: float | None = None) -> float:
+    """How much earlier than python-fcl's geometry plus the world's margin PyBullet makes
+    object ``name`` touch [mm], measured (0 for an object PyBullet models as given).
+
+    A sphere (exact in both engines) is placed around the object in 26 directions, each at a
+    python-fcl gap of 3 mm; PyBullet's closest distance to the object, loaded with the check's
+    contact properties (``collision_margin_m``, default ``WorldConfig``'s), is subtracted,
+    and the world margin that a one-part object carries (which the sweep's margins already
+    cover) is taken off; the largest over the directions, to 0.1 mm (below that it is the
+    facets' numerical noise), is the envelope. Two things make it
+    non-zero: an object of several convex parts is a Bullet compound, whose parts keep Bullet's
+    default 1 mm margin (``changeDynamics`` sets the compound's margin only: 0.9 mm), and some
+    one-part meshes measure the same (the pen, the computer mouse; not traced further)."""
+    import fcl
+    import pybullet as p
+
+    from dexgrasp.collision.self_collision import fcl_geometry
+    from dexgrasp.grasping.check import _object_mesh, object_collision_parts
+    from dexgrasp.objects.catalog import object_urdf
+    from dexgrasp.sim.world import World, WorldConfig
+    cfg = WorldConfig() if collision_margin_m is None else WorldConfig(
+        collision_margin_m=collision_margin_m)
+    parts = [fcl.CollisionObject(fcl_geometry(m), fcl.Transform())
+             for m in object_collision_parts(name)]
+    mesh = _object_mesh(name)
+    c = np.asarray(mesh.bounds, float).mean(axis=0)
+    reach = float(np.linalg.norm(np.asarray(mesh.vertices) - c, axis=1).max())
+    sphere = fcl.CollisionObject(fcl.Sphere(_PROBE_R_M), fcl.Transform())
+
+    def fcl_gap(x):
+        sphere.setTransform(fcl.Transform(np.eye(3), x))
+        return min(fcl.distance(sphere, o, fcl.DistanceRequest(), fcl.DistanceResult())
+                   for o in parts)
+
+    w = World(cfg)
+    try:
+        body = p.loadURDF(str(object_urdf(name)), [0, 0, 0], physicsClientId=w.cid)
+        w.set_contact_properties(body, [-1])
+        col = p.createCollisionShape(p.GEOM_SPHERE, radius=_PROBE_R_M, physicsClientId=w.cid)
+        probe = p.createMultiBody(0, col, physicsClientId=w.cid)
+        worst = 0.0
+        for u in _probe_directions():
+            x = c + u * (reach + _PROBE_R_M + _PROBE_GAP_M)
+            for _ in range(3):      # walk in along u to a 3 mm python-fcl gap
+                x = x - u * (fcl_gap(x) - _PROBE_GAP_M)
+            g = fcl_gap(x)
+            p.resetBasePositionAndOrientation(probe, x.tolist(), [0, 0, 0, 1],
+                                              physicsClientId=w.cid)
+            pts = p.getClosestPoints(body, probe, 0.05, physicsClientId=w.cid)
+            if pts:
+                worst = max(worst, g - min(q[8] for q in pts) - cfg.collision_margin_m)
+    finally:
+        w.close()
+    return round(1e3 * worst, 1)   # 0.1 mm: below that it is the facets' numerical noise
 
 
 def _digit(link: str) -> str:
@@ -125,6 +211,7 @@ class _Sweeper:
         from dexgrasp.grasping.check import _object_mesh
         self.kin, self.hc = kin, hc
         self.mesh = _object_mesh(data["object"])
+        self.envelope_mm = object_envelope_mm(data["object"])
         self.s = np.linspace(0.0, 1.0, samples)
         self.T, self.offset = _pose_T(data)
 
@@ -144,7 +231,7 @@ class _Sweeper:
         for s in self.s:
             T_po = self._object_in_palm(float(s), retreat_m)
             for ln in links:
-                d = 1e3 * self.hc.clearance(ln, fk[ln], self.mesh, T_po)
+                d = 1e3 * self.hc.clearance(ln, fk[ln], self.mesh, T_po) - self.envelope_mm
                 if ln not in out or d < out[ln][0]:
                     out[ln] = (float(d), float(s))
         return out

@@ -34,7 +34,11 @@ class WorldConfig:
     collision_margin_m: Bullet's convex-shape margin [m] for base bodies (the palm and the
         objects; PyBullet ignores it on multibody links, which keep 1 mm). The default 1 mm per
         shape would make an object touch 2 mm early; 0.1 mm keeps python-fcl's and PyBullet's
-        contact geometry within ~1 mm of each other.
+        contact geometry within ~1 mm of each other. It does not reach an object of several
+        collision parts either (a compound shape: ``changeDynamics`` sets the compound's
+        margin, not its parts'), which keeps 1 mm and so touches 0.9 mm earlier than a
+        one-part object; ``dexgrasp plan approach`` counts that
+        (:func:`dexgrasp.grasping.approach.object_envelope_mm`).
     self_collision: non-adjacent hand links collide with each other (the fcl checker's
         pairs). A motor-level experiment in free motion may switch it off by a named override.
     """

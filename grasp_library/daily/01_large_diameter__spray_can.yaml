@@ -4,7 +4,7 @@
 feix: {id: 1, name: Large Diameter, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: spray_can
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-50.1, -85.0, 0.0]
+  position_mm: [-50.91, -85.0, 0.0]
   rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -20,4 +20,6 @@ notes: >-
   Feix #1 Large Diameter adapted from 01_large_diameter.yaml (prim_cylinder_large) to
   spray_can by `dexgrasp plan adapt`: palm moved -5.0 mm along its normal; auto-grasp closing
   fraction per digit {'thumb': 1.44, 'index': 1.12, 'middle': 1.12, 'ring': 1.12, 'little':
-  1.12} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  1.12} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach
+  cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -0.3 mm before,
+  +0.5 mm after): moved the grasp pose 0.8 mm back along the approach.

@@ -4,7 +4,7 @@
 feix: {id: 3, name: Medium Wrap, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: coffee_mug
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-72.63, -86.9, -31.6]
+  position_mm: [-73.53, -86.9, -31.6]
   rpy_deg: [-70.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -26,4 +26,8 @@ notes: >-
   full-protocol result FAIL: VF1: 0 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
   'thumb_distal'] touch the object (none; digits none), need 2 link(s) on 1 digit(s); VF2: 0
   of ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal', 'middle_middle',
-  'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal'.
+  'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal'. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -0.3 mm before, +0.5 mm
+  after): moved the grasp pose 0.8 mm back along the approach. Approach cleared by `dexgrasp
+  plan approach` (margin 1.6 mm, palm 0.5 mm; closest +0.4 mm before, +0.5 mm after): moved
+  the grasp pose 0.1 mm back along the approach.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 9.72}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 8.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 67.68, thumb_mcp: 0.0, thumb_ip: 48.0, index_mcp: 65.49, index_pip: 44.88, middle_mcp: 45.71, middle_pip: 43.01, ring_mcp: 24.64, ring_pip: 36.9, little_mcp: 21.68, little_pip: 22.04}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.68, thumb_ip: 60.0, index_mcp: 77.49, index_pip: 56.88, middle_mcp: 57.71, middle_pip: 55.01, ring_mcp: 36.64, ring_pip: 48.9, little_mcp: 33.68, little_pip: 34.04}}
 expected_contacts:
@@ -24,4 +24,6 @@ notes: >-
   tune` (protocol dexgrasp, seed 3, 2 screened rollouts): squeeze file deg, offset (0.0, 0.0,
   0.0) mm, finger abduction x1, thumb_abd +0 deg, little closed +8 deg further; full-protocol
   result PASS. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm;
-  closest +2.4 mm before, +2.5 mm after): opened the pregrasp little x0.97.
+  closest +2.4 mm before, +2.5 mm after): opened the pregrasp little x0.97. Approach cleared
+  by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +1.6 mm before, +2.4 mm
+  after): opened the pregrasp little x0.82.

@@ -4,7 +4,7 @@
 feix: {id: 3, name: Medium Wrap, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: screwdriver
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-33.6, -86.9, -31.6]
+  position_mm: [-34.7, -86.9, -31.6]
   rpy_deg: [-70.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -23,4 +23,8 @@ notes: >-
   1.2, 'ring': 1.8, 'little': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze 12
   deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 3, 3 screened
   rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0
-  deg, ring closed +16 deg further; full-protocol result PASS.
+  deg, ring closed +16 deg further; full-protocol result PASS. Approach cleared by `dexgrasp
+  plan approach` (margin 2.5 mm, palm 0.5 mm; closest -0.3 mm before, +0.5 mm after): moved
+  the grasp pose 0.8 mm back along the approach. Approach cleared by `dexgrasp plan approach`
+  (margin 1.6 mm, palm 0.5 mm; closest +0.2 mm before, +0.5 mm after): moved the grasp pose
+  0.3 mm back along the approach.

@@ -4,13 +4,13 @@
 feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: "(1)"}
 object: table_knife
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-25.6, -96.04, -16.89]
+  position_mm: [-26.17, -96.04, -16.89]
   rpy_deg: [-80.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 8.66}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 46.94, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 83.83, index_pip: 78.32, middle_mcp: 65.78, middle_pip: 74.76, ring_mcp: 31.06, ring_pip: 56.96, little_mcp: 17.3, little_pip: 39.31}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 21.94, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 108.83, index_pip: 89.02, middle_mcp: 90.78, middle_pip: 89.02, ring_mcp: 56.06, ring_pip: 81.96, little_mcp: 42.3, little_pip: 64.31}}
 expected_contacts:
@@ -27,4 +27,7 @@ notes: >-
   full-protocol result FAIL: VF1: 0 of ['palm'] touch the object (none; digits none), need 1
   link(s) on 1 digit(s); VF2: 5 of ['index_proximal', 'index_middle', 'index_distal',
   'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle',
-  'ring_distal', 'little_proximal', 'little_middle', 'little_distal'].
+  'ring_distal', 'little_proximal', 'little_middle', 'little_distal']. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -0.1 mm before, +0.5 mm
+  after): opened the pregrasp little x0.87; moved the grasp pose 0.6 mm back along the
+  approach.

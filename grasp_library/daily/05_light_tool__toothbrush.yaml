@@ -4,7 +4,7 @@
 feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: "(1)"}
 object: toothbrush
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-23.6, -96.04, -16.89]
+  position_mm: [-24.17, -96.04, -16.89]
   rpy_deg: [-80.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -22,4 +22,6 @@ notes: >-
   `dexgrasp plan adapt`: palm moved -6.5 mm along its normal, backed off 4 mm to clear the
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.64, 'index': 0.88, 'middle':
   0.84, 'ring': 0.72, 'little': 0.68} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact.
+  12 deg past contact. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
+  mm; closest -0.1 mm before, +0.5 mm after): moved the grasp pose 0.6 mm back along the
+  approach.

@@ -10,9 +10,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 2.67, index_mcp: 4, index_pip: 30, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 9.3, index_mcp: 8.59, index_pip: 64.72}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 21.3, index_mcp: 20.59, index_pip: 76.72}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 0.29, index_mcp: 4, index_pip: 30, middle_mcp: 38.26, middle_pip: 29.57, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 9.3, index_mcp: 8.59, index_pip: 64.72, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 21.3, index_mcp: 20.59, index_pip: 76.72, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -22,3 +22,5 @@ notes: >-
   digit {'thumb': 0.28, 'index': 1.12} (1 = the template's grasp, 1.8 = never touched);
   squeeze 12 deg past contact. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm,
   palm 0.5 mm; closest +1.3 mm before, +2.5 mm after): opened the pregrasp thumb x0.45.
+  Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +1.6 mm
+  before, +2.5 mm after): opened the pregrasp thumb x0.11, middle x0.35.

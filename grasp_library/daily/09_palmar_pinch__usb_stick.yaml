@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 29.75, middle_pip: 22.99, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 5.99, index_mcp: 4, index_pip: 30, middle_mcp: 29.75, middle_pip: 22.99, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 8.43, index_pip: 63.48, middle_mcp: 110.0, middle_pip: 85.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 0.0, thumb_ip: 27.24, index_mcp: 28.43, index_pip: 83.48, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
@@ -29,4 +29,5 @@ notes: >-
   flung away; disturbance -x: object usb_stick flung away; disturbance +y: obje. Approach
   cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -4.5 mm before,
   +2.5 mm after): opened the pregrasp middle x0.27; moved the grasp pose 2.1 mm back along the
-  approach.
+  approach. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest
+  +2.5 mm before, +2.5 mm after): opened the pregrasp thumb x1.00.

@@ -4,7 +4,7 @@
 feix: {id: 10, name: Power Disk, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: jar_lid
 hand_pose:            # the palm frame in the object frame
-  position_mm: [84.1, -1.0, -23.5]
+  position_mm: [84.1, -1.0, -24.4]
   rpy_deg: [0.0, -90.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -25,4 +25,6 @@ notes: >-
   8.4) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: penetration 2.17
   mm > 1 mm. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest
   -2.4 mm before, +0.5 mm after): opened the pregrasp middle x0.82, ring x0.67, little x0.86;
-  moved the grasp pose 2.9 mm back along the approach.
+  moved the grasp pose 2.9 mm back along the approach. Approach cleared by `dexgrasp plan
+  approach` (margin 2.5 mm, palm 0.5 mm; closest -0.4 mm before, +0.5 mm after): moved the
+  grasp pose 0.9 mm back along the approach.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 90, index_abd: 25, index_mcp: 10, middle_abd: 8, middle_mcp: 8.75, ring_abd: 8, ring_mcp: 7.87, little_abd: 25, little_mcp: 8.46}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 90, index_abd: 25, index_mcp: 8.84, middle_abd: 8, middle_mcp: 7.57, ring_abd: 8, ring_mcp: 6.82, little_abd: 25, little_mcp: 7.25}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 77.65, thumb_mcp: 0.0, thumb_ip: 22.4, index_mcp: 14.54, index_pip: 24.92, middle_mcp: 10.78, middle_pip: 10.68, ring_mcp: 10.16, ring_pip: 2.7, little_mcp: 10.66, little_pip: 6.98}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 52.65, thumb_mcp: 25.0, thumb_ip: 47.4, index_mcp: 39.54, index_pip: 49.92, middle_mcp: 35.78, middle_pip: 35.68, ring_mcp: 35.16, ring_pip: 27.7, little_mcp: 35.66, little_pip: 31.98}}
 expected_contacts:
@@ -27,3 +27,6 @@ notes: >-
   'thumb_distal'] touch the object (thumb_metacarpal; digits thumb), need 2 link(s) on 1
   digit(s). Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest
   +0.8 mm before, +1.6 mm after): opened the pregrasp middle x0.88, ring x0.79, little x0.85.
+  Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.7 mm
+  before, +0.7 mm after): opened the pregrasp index x0.88, middle x0.87, ring x0.87, little
+  x0.86.

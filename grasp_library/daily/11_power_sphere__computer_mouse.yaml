@@ -4,7 +4,7 @@
 feix: {id: 11, name: Power Sphere, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: computer_mouse
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-67.1, 12.5, -72.5]
+  position_mm: [-67.91, 12.5, -72.5]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -26,4 +26,6 @@ notes: >-
   result FAIL: penetration 2.94 mm > 1 mm; VF2: 3 of ['index_proximal', 'index_middle',
   'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
   'ring_middle', 'ring_distal', 'little_proximal', 'little_middle', 'little_distal'] touch the
-  object (middle_distal, ring_distal, little_dista.
+  object (middle_distal, ring_distal, little_dista. Approach cleared by `dexgrasp plan
+  approach` (margin 1.6 mm, palm 0.5 mm; closest -0.3 mm before, +0.5 mm after): moved the
+  grasp pose 0.8 mm back along the approach.

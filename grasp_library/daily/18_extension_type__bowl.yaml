@@ -10,7 +10,7 @@ approach:
   offset_mm: [0, 0, -40]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 8.88, thumb_mcp: 17.77, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 8.34, thumb_mcp: 16.7, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7, thumb_cmc: 10.0, thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 5.0, index_pip: 0.0, middle_mcp: 5.0, middle_pip: 0.0, ring_mcp: 5.0, ring_pip: 0.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 25.0, index_pip: 20.0, middle_mcp: 25.0, middle_pip: 20.0, ring_mcp: 25.0, ring_pip: 20.0, thumb_cmc: 10.0}}
 expected_contacts:
@@ -28,4 +28,6 @@ notes: >-
   of ['index_middle', 'index_distal', 'middle_middle', 'middle_distal', 'ring_middle',
   'ring_distal'] touch the object (none; digits none), need 3 link(s) on 3 di. Approach
   cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.8 mm before,
-  +2.5 mm after): opened the pregrasp thumb x0.89.
+  +2.5 mm after): opened the pregrasp thumb x0.89. Approach cleared by `dexgrasp plan
+  approach` (margin 2.5 mm, palm 0.5 mm; closest +1.6 mm before, +2.5 mm after): opened the
+  pregrasp thumb x0.94.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [0, 0, -40]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 34.32, little_pip: 26.52}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 10, thumb_mcp: 20, index_mcp: 5, middle_mcp: 5, ring_mcp: 5, little_mcp: 33.38, little_pip: 25.79}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 15.7, thumb_cmc: 10.0, thumb_mcp: 20.0, thumb_ip: 0.0, index_mcp: 5.0, index_pip: 0.0, middle_mcp: 5.0, middle_pip: 0.0, ring_mcp: 5.0, ring_pip: 0.0, little_mcp: 110.0, little_pip: 85.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {little_mcp: 110.0, little_pip: 85.0}}
 expected_contacts:
@@ -22,4 +22,6 @@ notes: >-
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.8, 'index': 1.8, 'middle': 1.8,
   'ring': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
   Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.6 mm
-  before, +2.5 mm after): opened the pregrasp little x0.31.
+  before, +2.5 mm after): opened the pregrasp little x0.31. Approach cleared by `dexgrasp plan
+  approach` (margin 2.5 mm, palm 0.5 mm; closest +1.6 mm before, +2.5 mm after): opened the
+  pregrasp little x0.97.

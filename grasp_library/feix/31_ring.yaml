@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_mcp: 37.4, middle_pip: 28.9, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 50.88, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -11.52, index_mcp: 0.0, index_pip: 17.35}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_mcp: 35.77, middle_pip: 27.64, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 50.88, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -11.52, index_mcp: 0.0, index_pip: 17.35}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.88, thumb_cmc: 3.17, thumb_mcp: 2.08, thumb_ip: 2.05, index_abd: -11.52, index_mcp: 20.87, index_pip: 42.35, middle_mcp: 110.0, middle_pip: 85.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 50.88, thumb_cmc: 15.17, thumb_mcp: 14.08, thumb_ip: 14.05, index_abd: -11.52, index_mcp: 32.87, index_pip: 54.35, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
@@ -23,4 +23,5 @@ notes: >-
   opposition gap 0.749; pregrasp opened 25 deg, approach offset [-40, 0, 0] mm (least sweep
   clearance 0.6 mm), squeeze 12 deg past the grasp. Approach cleared by `dexgrasp plan
   approach` (margin 2.5 mm, palm 0.5 mm; closest +0.6 mm before, +2.5 mm after): opened the
-  pregrasp middle x0.34.
+  pregrasp middle x0.34. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
+  mm; closest +1.6 mm before, +2.5 mm after): opened the pregrasp middle x0.96.
