@@ -129,13 +129,13 @@ def _probe_directions() -> np.ndarray:
 
 
 @lru_cache(maxsize=256)
-def object_envelope_mm(name: str, collision_margin_m: float | None = None) -> float:
+def object_envelope_mm(name: str) -> float:
     """How much earlier than python-fcl's geometry plus the world's margin PyBullet makes
     object ``name`` touch [mm], measured (0 for an object PyBullet models as given).
 
     A sphere (exact in both engines) is placed around the object in 26 directions, each at a
     python-fcl gap of 3 mm; PyBullet's closest distance to the object, loaded with the check's
-    contact properties (``collision_margin_m``, default ``WorldConfig``'s), is subtracted,
+    contact properties (the default ``WorldConfig``'s margin), is subtracted,
     and the world margin that a one-part object carries (which the sweep's margins already
     cover) is taken off; the largest over the directions, to 0.1 mm (below that it is the
     facets' numerical noise), is the envelope. Two things make it
@@ -149,8 +149,7 @@ def object_envelope_mm(name: str, collision_margin_m: float | None = None) -> fl
     from dexgrasp.grasping.check import _object_mesh, object_collision_parts
     from dexgrasp.objects.catalog import object_urdf
     from dexgrasp.sim.world import World, WorldConfig
-    cfg = WorldConfig() if collision_margin_m is None else WorldConfig(
-        collision_margin_m=collision_margin_m)
+    cfg = WorldConfig()
     parts = [fcl.CollisionObject(fcl_geometry(m), fcl.Transform())
              for m in object_collision_parts(name)]
     mesh = _object_mesh(name)
