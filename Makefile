@@ -33,7 +33,7 @@ demo: $(STAMP)
 	@echo "demo outputs written to $(OUT)/: hand figures (*.txt, *.png, workspace/, urdf/)"
 	@echo "experiment reports: $(OUT)/runs/*/report.html (and report.md)"
 	@echo "the 33 Feix grasps (paper Fig. 7a): $(OUT)/runs/feix_taxonomy/report.html"
-	@echo "more: make daily (the everyday objects, ~10 min), make bench (speed figures)"
+	@echo "more: make daily (the everyday objects, ~50 min on 2 cores), make bench (speed figures)"
 
 daily: $(STAMP)
 	rm -rf $(OUT)/runs/daily_objects

@@ -78,8 +78,42 @@ def test_a_hand_pose_inside_the_object_is_caught(base):
                for r in res.reasons), res.reasons
 
 
+def _palm_in(posture, mm: float):
+    """``posture`` with its palm pose moved ``mm`` palmar (palm +x): towards the object."""
+    T = posture.hand_pose_T_object_palm.copy()
+    T[:3, 3] += T[:3, 0] * mm * 1e-3
+    return dataclasses.replace(posture, hand_pose_T_object_palm=T)
+
+
+def test_a_guarded_approach_stops_a_palm_that_errs_into_the_object(base):
+    """#1's palm lands 0.5 mm from the cylinder; 2 mm further in (an arm's error, as the
+    palm noise of ``trials: 3`` makes), the default protocol's virtual arm drives it into the
+    fixed object, which the approach criterion fails. Under ``guarded`` the arm stops on first
+    contact, short of the planned pose by about the error, and the grasp holds from there."""
+    err = _palm_in(base, 2.0)
+    quick = dict(directions=("-y",))
+    res = check_posture(err, dataclasses.replace(get_protocol("dexgrasp"), fail_fast=True))
+    assert res.approach_contact_n > 100.0 and res.approach_stop_mm is None
+    assert any(r.startswith("approach presses the object") for r in res.reasons)
+    g = check_posture(err, dataclasses.replace(get_protocol("guarded"), **quick))
+    assert g.approach_stop_mm is not None and 1.0 < g.approach_stop_mm < 3.0
+    assert g.approach_contact_n <= 1.0 and g.passed, g.reasons
+    # the nominal pose never touches on the way in: the guard does not trip, nothing changes
+    n = check_posture(base, dataclasses.replace(get_protocol("guarded"), **quick))
+    d = check_posture(base, dataclasses.replace(get_protocol("dexgrasp"), **quick))
+    assert n.approach_stop_mm is None and n.passed
+    assert (n.drift_mm, n.rotation_deg, n.contact_links) == (d.drift_mm, d.rotation_deg,
+                                                             d.contact_links)
+
+
 def test_protocol_presets_are_named_and_differ_from_the_default():
-    assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard", "lenient"}
+    assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard", "lenient",
+                              "guarded"}
+    assert dataclasses.replace(get_protocol("guarded"), name="dexgrasp",
+                               description=get_protocol("dexgrasp").description,
+                               approach_guard_n=None) == get_protocol("dexgrasp")
+    assert get_protocol("guarded").approach_guard_n < get_protocol(
+        "guarded").max_approach_contact_n
     # the approach may press the fixed object with at most 1 N, except where the object is
     # free (DexGraspBench: the physics judges) and in the pre-2026-12-17 ``lenient`` default
     assert get_protocol("dexgrasp").max_approach_contact_n == 1.0

@@ -363,3 +363,52 @@ def test_grasp_set_trials_run_on_the_experiments_hand_and_world(monkeypatch, tmp
     assert Path(seen["kin"].spec.path).name == "dexlink_opposed_thumb.yaml"
     assert seen["world_config"].friction == pytest.approx(0.4)
     assert seen["supply_voltage"] == 7.4
+
+
+def test_failure_modes_sort_misses_by_the_first_check_they_fail():
+    """The grasp_set summary's ``failure_modes``: each failed trial under the first mode it
+    meets, in protocol order (a passing trial has none; an approach that presses outranks
+    the loss that follows it; a grasp that holds on the wrong links is 'wrong contacts')."""
+    from dexgrasp.experiments.kinds.grasp_set import _failure_modes, failure_mode
+
+    def rec(tid, passed=False, reasons=(), contacts=None, status="ok"):
+        return {"trial_id": tid, "status": status, "passed": passed,
+                "reason": "; ".join(reasons) or None,
+                "metrics": {"reasons": list(reasons), "contact_links": contacts or {}}}
+
+    held = {"thumb_distal": 3.0, "index_distal": 2.0}
+    recs = [rec("a", passed=True, contacts=held),
+            rec("b", reasons=["approach presses the object with 9.0 N > 1 N (palm)",
+                              "VF1: 0 of ['palm'] touch"]),
+            rec("c", reasons=["VF1: 0 of ['thumb_distal'] touch", "disturbance +x: object "
+                              "o flung away"]),
+            rec("d", reasons=["disturbance -y: drift 1.8 mm, rot 22.0 deg"], contacts=held),
+            rec("e", reasons=["VF2: 1 of ['index_distal'] touch"], contacts=held),
+            rec("f", reasons=["penetration 2.94 mm > 1 mm"], contacts=held),
+            rec("g", status="error"),
+            rec("h", reasons=["rollout: physics blow-up"])]
+    modes = [failure_mode(r) for r in recs]
+    assert modes == [None, "approach presses", "no contact once settled",
+                     "slips under disturbance", "wrong contacts", "penetration", "error",
+                     "rollout failed"]
+    out = _failure_modes(recs)
+    assert list(out) == ["error", "approach presses", "rollout failed",
+                         "no contact once settled", "penetration", "slips under disturbance",
+                         "wrong contacts"]
+    assert out["wrong contacts"] == "1: e" and "a" not in " ".join(out.values())
+
+
+def test_validate_searches_a_folder_with_its_subfolders(capsys, tmp_path):
+    """`dexgrasp library validate grasp_library` checks every posture under it (feix, daily,
+    feix_opposed_thumb), not only files at the top level (which has none)."""
+    from dexgrasp.cli import main
+    from dexgrasp.library.posture import posture_files
+    top = LIB.parent
+    files, errors = posture_files([top])
+    assert errors == [] and {f.parent.name for f in files} >= {"feix", "daily"}
+    assert len(files) == sum(len(list(d.glob("*.yaml"))) for d in top.iterdir() if d.is_dir())
+    nested = tmp_path / "a" / "b"
+    nested.mkdir(parents=True)
+    (nested / "01_large_diameter.yaml").write_text("feix: {id: 1}\n")
+    assert main(["library", "validate", str(tmp_path)]) == 2
+    assert "01_large_diameter.yaml" in capsys.readouterr().out

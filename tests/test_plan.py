@@ -287,3 +287,13 @@ def test_clear_candidate_is_the_cleared_approach_and_tune_notes_keep_it():
     assert _without_tune_note(notes) == ("Pinch. Approach cleared by `dexgrasp plan approach` "
                                          "(margin 2.5 mm): opened the pregrasp middle x0.27.")
     assert _without_tune_note("Pinch. Tuned by `dexgrasp plan tune` (seed 1): x.") == "Pinch."
+
+
+def test_tune_notes_cut_long_reasons_at_a_word():
+    from dexgrasp.grasping.plan import _clip
+    text = "VF2: 4 of ['index_proximal', 'ring_distal'] touch the object (ring_proximal, " \
+           "ring_distal; digits little, ring), need 4 link(s) on 4 digit(s)"
+    assert _clip(text, 500) == text
+    cut = _clip(text, 80)
+    assert len(cut) <= 80 and cut.endswith(" ...")
+    assert text.startswith(cut[:-4]) and text[len(cut) - 4] in " ,;("   # whole words only

@@ -275,3 +275,15 @@ def test_json_schema_for_editors(tmp_path):
     assert params["n"]["default"] == 4 and params["fail_ids"]["items"]["type"] == "integer"
     p = write_json_schema(tmp_path / "experiment.schema.json")
     assert json.loads(p.read_text()) == schema
+
+
+def test_an_unknown_grasp_protocol_is_an_input_error_before_any_trial(capsys, tmp_path):
+    """A grasp_set config naming no protocol of ``PROTOCOLS`` stops with exit 2 and the
+    file:line: field, instead of running every trial into the same error."""
+    p = tmp_path / "g.yaml"
+    p.write_text("experiment: grasp_set\nparams:\n  library: grasp_library/feix\n"
+                 "  protocol: dexgrasp_v2\n")
+    rc, out, err = run(capsys, "run", "experiment", p, "--out", tmp_path / "r")
+    assert rc == 2 and out == ""
+    assert f"{p}:4: params.protocol: must be one of 'dexgrasp'" in err and "guarded" in err
+    assert not (tmp_path / "r").exists()

@@ -67,10 +67,14 @@ class PostureResult:
     release_net_force_n: float | None = None
     #: peak summed hand-object normal force [N] during the pregrasp stage (the palm's approach),
     #: and the links that touched then: an approach that runs into the object. The fixture
-    #: carries it (a diagnostic, not a pass criterion of ``dexgrasp``); a free object, as under
-    #: ``dexgraspbench``, is knocked away by it
+    #: carries it, so ``dexgrasp`` fails it above ``Protocol.max_approach_contact_n``; a free
+    #: object, as under ``dexgraspbench``, is knocked away by it
     approach_contact_n: float | None = None
     approach_contact_links: list[str] = field(default_factory=list)
+    #: a guarded approach (``Protocol.approach_guard_n``) that stopped on contact: how far short
+    #: of the posture's palm pose the arm stopped [mm], the grasp running from there (None: not
+    #: guarded, or the guard never tripped)
+    approach_stop_mm: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -114,6 +118,12 @@ def _net_force_palm(r, body) -> np.ndarray:
     for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
         F += -c[9] * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
     return r.link_poses()["palm"][:3, :3].T @ F
+
+
+def _object_force_n(r, body) -> float:
+    """Summed hand-object contact normal force [N] now (what a wrist force sensor feels)."""
+    return float(sum(c[9] for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body,
+                                                        physicsClientId=r.cid)))
 
 
 def _self_contact_n(r) -> float:
@@ -242,8 +252,14 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         cut = len(frames)
         if proto.release not in ("settle", "start"):   # the fixture lets go as it begins
             cut = next((i for i, k in enumerate(kf) if k.stage == proto.release), cut)
+        if proto.approach_guard_n is not None:   # the arm stops on its wrist force sensor
+            guard = proto.approach_guard_n
+            r.wrist_guard = lambda rr: _object_force_n(rr, body) > guard
         t0 = r.world.t
         tr = r.run(frames[:cut])
+        if r.wrist_stopped_t is not None:
+            res.approach_stop_mm = round(float(np.linalg.norm(
+                T_w_palm[:3, 3] - r._wrist_T[:3, 3])) * 1e3, 3)
         _record_approach(res, r, tr, t0 + kf[0].duration_s)
         cap = proto.max_approach_contact_n
         if cap is not None and (res.approach_contact_n or 0.0) > cap:
@@ -305,12 +321,24 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             r.close()
 
 
+#: a guarded approach that stops: the touchdown is left out of the approach force for this
+#: long [s]. In the step the palm first touches, the virtual arm's stiff constraint (which
+#: leads the palm by ~0.4 mm on the move) and the rigid contact fight, and PyBullet reports a
+#: one-step spike (645 N for #1 with its palm 2 mm in); the guard then holds the palm where
+#: it was the step before, and what the hand presses from then on counts again
+GUARD_IMPACT_S = 0.01
+
+
 def _record_approach(res, r, tr, t_end) -> None:
     """Peak hand-object contact force [N] and touching links up to ``t_end`` (the end of the
-    pregrasp stage). ``link_force_n`` sums contacts with other bodies: here the object only."""
+    pregrasp stage; a guarded stop's touchdown left out, :data:`GUARD_IMPACT_S`).
+    ``link_force_n`` sums contacts with other bodies: here the object only."""
     t = np.asarray(tr.channels.get("t", []))
     F = np.asarray(tr.channels.get("link_force_n", [])).reshape(len(t), -1)
     w = t <= t_end + 1e-9
+    ts = r.wrist_stopped_t
+    if ts is not None:
+        w &= ~((t >= ts - r.world.dt - 1e-9) & (t <= ts + GUARD_IMPACT_S + 1e-9))
     if not np.any(w):
         return
     Fw = F[w]

@@ -304,7 +304,8 @@ def dump_posture_text(data: dict, header: list[str] | None = None) -> str:
     lines += [f"  - {_fmt(g)}" for g in data["expected_contacts"]]
     if data.get("notes"):
         lines.append("notes: >-")
-        lines += ["  " + ln for ln in textwrap.wrap(" ".join(str(data["notes"]).split()), 92)]
+        lines += ["  " + ln for ln in textwrap.wrap(" ".join(str(data["notes"]).split()), 92,
+                                                        break_on_hyphens=False)]
     return "\n".join(lines) + "\n"
 
 
@@ -505,11 +506,18 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         note = (f" Tuned by `dexgrasp plan tune` (protocol {protocol}, seed {seed}{hand}, "
                 f"{len(ev.seen)} screened rollouts): {best.label()}; full-protocol result "
                 f"{'PASS' if res.passed else 'FAIL'}"
-                f"{'' if res.passed else ': ' + '; '.join(res.reasons)[:300]}.")
+                f"{'' if res.passed else ': ' + _clip('; '.join(res.reasons), 300)}.")
         data["notes"] = _without_tune_note(data.get("notes", "")) + note
         Path(path).write_text(dump_posture_text(data, _header(ev.text)))
         out.written = str(path)
     return out
+
+
+def _clip(text: str, n: int) -> str:
+    """``text`` cut to at most ``n`` characters at a word boundary, marked with an ellipsis."""
+    if len(text) <= n:
+        return text
+    return text[:n - 4].rsplit(" ", 1)[0].rstrip(";,(") + " ..."
 
 
 def _without_tune_note(notes) -> str:

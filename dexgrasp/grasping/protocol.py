@@ -28,9 +28,12 @@ Presets for the peers' protocols: ``dexgraspbench`` (as DexGraspBench's force-cl
 closing hand can push it; then 5 cm / 15 deg from the object's pose before the grasp, 2 s per
 direction),
 ``dexgraspnet2`` (lift 20 cm with gravity on; pass if the object rises more than 3 cm) and
-``hard`` (the default with friction halved, a named world override), and ``lenient`` (the
-default without the approach criterion: the protocol as it was before 2026-12-17, for
-comparison with earlier runs).
+``hard`` (the default with friction halved, a named world override), ``guarded`` (the default
+with a guarded approach: the arm stops moving in once the hand presses the object with
+``GUARD_N``, as a real arm on its wrist force sensor, so a palm pose that errs into the object,
+as the palm noise of ``--set trials=3`` makes it, stops short instead of driving in; the result
+records how far short, ``approach_stop_mm``) and ``lenient`` (the default without the approach
+criterion: the protocol as it was before 2026-12-17, for comparison with earlier runs).
 """
 
 from __future__ import annotations
@@ -75,6 +78,10 @@ class Protocol:
     max_approach_contact_n: float | None = 1.0   # peak hand-object force while the palm moves
     #                                    in [N]; None: not a criterion (a free object is judged
     #                                    by the physics)
+    approach_guard_n: float | None = None   # a guarded approach: the arm stops moving in as
+    #                                    soon as the hand-object force exceeds this [N], as a
+    #                                    real arm on its wrist force sensor does; None: the
+    #                                    virtual arm follows the planned approach regardless
     fail_fast: bool = False            # stop at the first failure (screening in dexgrasp plan)
 
     def __post_init__(self):
@@ -90,6 +97,10 @@ class Protocol:
         d["world_overrides"] = dict(self.world_overrides)
         return d
 
+
+#: ``guarded`` preset: the wrist force at which the arm stops moving in [N], half the approach
+#: criterion's 1 N so the few steps the arm needs to stop stay within it
+GUARD_N = 0.5
 
 _DEFAULT = Protocol("dexgrasp", "staged rollout; the approach presses the object with <= 1 N; "
                     "fcl self-collision and <= 1 mm penetration; expected contacts; m g along "
@@ -112,6 +123,11 @@ PROTOCOLS = {
                                         "if the object rises more than 3 cm"),
     "hard": replace(_DEFAULT, name="hard", world_overrides=(("friction", 0.4),),
                     description="the dexgrasp protocol with friction halved (0.8 -> 0.4)"),
+    "guarded": replace(_DEFAULT, name="guarded", approach_guard_n=GUARD_N,
+                       description="the dexgrasp protocol with a guarded approach: the arm "
+                                   f"stops moving in once the hand presses the object with "
+                                   f"{GUARD_N:g} N (a wrist force sensor), so a palm pose "
+                                   "that errs into the object stops short of it instead"),
     "lenient": replace(_DEFAULT, name="lenient", max_approach_contact_n=None,
                        description="the dexgrasp protocol without the approach criterion (the "
                                    "fixture carries what the approach presses), as before "

@@ -265,12 +265,12 @@ def _load(path) -> tuple[list[SpecError], Posture | None]:
 
 
 def posture_files(paths=None) -> tuple[list[Path], list[SpecError]]:
-    """The ``*.yaml`` files of ``paths`` (files or folders; default :func:`library_dir`),
-    sorted, and an error for each path that does not exist."""
+    """The ``*.yaml`` files of ``paths`` (files, or folders searched with their subfolders;
+    default :func:`library_dir`), sorted, and an error for each path that does not exist."""
     files, errors = [], []
     for p in [Path(x) for x in (paths or [library_dir()])]:
         if p.is_dir():
-            files += sorted(p.glob("*.yaml"))
+            files += sorted(p.rglob("*.yaml"))
         elif p.is_file():
             files.append(p)
         else:

@@ -171,6 +171,13 @@ class Rollout:
         self._link_names = {v: k for k, v in self.hand.link_index.items()}
         self.channel_hooks: dict[str, Callable[[Rollout], np.ndarray | float]] = {}
         self.step_hooks: list[Callable[[Rollout, float], None]] = []
+        #: a guarded move: while a keyframe ramps the wrist, this is asked every step and,
+        #: once it returns True, the wrist holds the palm's position at that instant (a real
+        #: arm stopping on its wrist force sensor; the orientation stays the commanded one)
+        #: for the rest of the rollout; the time it stopped is ``wrist_stopped_t`` [s] (None:
+        #: it never did)
+        self.wrist_guard: Callable[[Rollout], bool] | None = None
+        self.wrist_stopped_t: float | None = None
 
     # ---- scene -------------------------------------------------------------------------------
     def set_pose(self, a) -> None:
@@ -227,14 +234,29 @@ class Rollout:
                 n = int(round(kf.duration_s / self.world.dt))
                 n_move = max(1, int(round(kf.move_s / self.world.dt)))
                 T_to = T_prev if kf.wrist is None else np.asarray(kf.wrist, float)
+                if self.wrist_stopped_t is not None:
+                    T_to = T_prev      # a guarded move that stopped does not start again
+                guarded = self.wrist_guard is not None and kf.wrist is not None
+                palm_prev = self.link_poses()["palm"][:3, 3].copy() if guarded else None
                 for i in range(n):
                     w = min(1.0, (i + 1) / n_move)
                     if i < n_move:  # the target ramp; then it stays
                         self.motors.set_targets(a_from + w * (a_to - a_from))
-                    if kf.wrist is not None:
-                        T = T_to.copy()
-                        T[:3, 3] = T_prev[:3, 3] + w * (T_to[:3, 3] - T_prev[:3, 3])
-                        self._wrist(T)
+                    if kf.wrist is not None and self.wrist_stopped_t is None:
+                        if self.wrist_guard is not None and self.wrist_guard(self):
+                            self.wrist_stopped_t = self.world.t
+                            # it holds the palm where it was a step ago, before the force
+                            # crossed the threshold (holding it pressed in would leave the
+                            # contact and the arm's constraint fighting)
+                            T_to = T_to.copy()
+                            T_to[:3, 3] = palm_prev
+                            self._wrist(T_to)
+                        else:
+                            if guarded:
+                                palm_prev = self.link_poses()["palm"][:3, 3].copy()
+                            T = T_to.copy()
+                            T[:3, 3] = T_prev[:3, 3] + w * (T_to[:3, 3] - T_prev[:3, 3])
+                            self._wrist(T)
                     for hook in self.step_hooks:
                         hook(self, self.world.t)
                     (q, qd, a, ad, drive), fresh = self.drive.apply(self.world.t)

@@ -22,7 +22,7 @@ notes: >-
   digit {'thumb': 1.28, 'index': 1.08, 'middle': 1.12, 'ring': 1.24, 'little': 1.8} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
   tune` (protocol dexgrasp, seed 3, 6 screened rollouts): squeeze file deg, offset (-1.2, 0.8,
-  2.6) mm, finger abduction x1, thumb_abd +0 deg, index+little closed +16 deg further; full-
-  protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
+  2.6) mm, finger abduction x1, thumb_abd +0 deg, index+little closed +16 deg further;
+  full-protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
   'thumb_distal'] touch the object (thumb_proximal; digits thumb), need 2 link(s) on 1
   digit(s).

@@ -22,6 +22,6 @@ notes: >-
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.52, 'index': 1.04} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
   tune` (protocol dexgrasp, seed 0, 4 screened rollouts): squeeze file deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg, object centred between the tips; full-
-  protocol result PASS. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, object centred between the tips;
+  full-protocol result PASS. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
   mm; closest +1.0 mm before, +2.5 mm after): opened the pregrasp middle x0.34.

@@ -22,8 +22,8 @@ notes: >-
   auto-grasp closing fraction per digit {'thumb': 0.28, 'index': 0.28, 'middle': 0.12, 'ring':
   0.04, 'little': 0.08} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past
   contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6 screened rollouts):
-  squeeze 25 deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg; full-
-  protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
+  squeeze 25 deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg;
+  full-protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
   'thumb_distal'] touch the object (thumb_metacarpal; digits thumb), need 2 link(s) on 1
   digit(s). Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest
   +0.8 mm before, +1.6 mm after): opened the pregrasp middle x0.88, ring x0.79, little x0.85.

@@ -4,7 +4,7 @@
 feix: {id: 2, name: Small Diameter, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: prim_cylinder_small
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-30.5, -86.6, 0.1]
+  position_mm: [-32.6, -84.6, -0.8]
   rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -23,9 +23,9 @@ notes: >-
   middle middle phalanges; the search did not find a thumb contact, to be tuned. Kinematic
   search: links within 1 mm of the object at the grasp keyframe: index_distal, little_distal,
   little_proximal, middle_distal, ring_distal, ring_proximal. Not reached kinematically: VF1
-  (to tune in simulation). Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 3, 6
-  screened rollouts): squeeze file deg, offset (-5.9, -0.1, -1.1) mm, finger abduction x1,
-  thumb_abd +0 deg; full-protocol result FAIL: VF2: 3 of ['index_proximal', 'index_middle',
+  (to tune in simulation). Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6
+  screened rollouts): squeeze file deg, offset (-2.1, 0.9, 2.0) mm, finger abduction x1,
+  thumb_abd +0 deg; full-protocol result FAIL: VF2: 4 of ['index_proximal', 'index_middle',
   'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
   'ring_middle', 'ring_distal', 'little_proximal', 'little_middle', 'little_distal'] touch the
-  object (middle_distal, little_proximal, little_distal; digits little, middle.
+  object (ring_proximal, ring_distal, little_proximal, little_distal; digits l.

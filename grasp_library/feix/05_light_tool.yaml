@@ -4,7 +4,7 @@
 feix: {id: 5, name: Light Tool, category: power, opposition: palm, virtual_fingers: "2-5", thumb: adducted, vf3: "(1)"}
 object: prim_tool_handle
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-29.05, -96.04, -16.89]
+  position_mm: [-29.65, -93.15, -16.58]
   rpy_deg: [-80.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
@@ -21,11 +21,12 @@ notes: >-
   Light tool: a 25 mm rounded handle held obliquely in the fingers against the palm, the
   adducted thumb (optional VF3) resting on the side of the handle. Kinematic search: links
   within 1 mm of the object at the grasp keyframe: index_proximal, little_distal,
-  little_middle, little_proximal, middle_proximal, palm, ring_proximal, thumb_distal. Tuned by
-  `dexgrasp plan tune` (protocol dexgrasp, seed 0, 12 screened rollouts): squeeze 40 deg,
-  offset (4.0, 0.0, -4.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result
-  FAIL: VF1: 0 of ['palm'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
-  disturbance +x: drift 3.2 mm, rot 15.2 deg; disturbance -x: drift 3.2 mm, rot 15.2 deg;
-  disturbance +z: drift 3.2 mm, rot 15.2 deg. Approach cleared by `dexgrasp plan approach`
-  (margin 2.5 mm, palm 0.5 mm; closest -2.7 mm before, +0.5 mm after): opened the pregrasp
-  little x0.63; moved the grasp pose 3.0 mm back along the approach.
+  little_middle, little_proximal, middle_proximal, palm, ring_proximal, thumb_distal. Approach
+  cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -2.7 mm before,
+  +0.5 mm after): opened the pregrasp little x0.63; moved the grasp pose 3.0 mm back along the
+  approach. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6 screened rollouts):
+  squeeze file deg, offset (-0.6, 0.2, 2.9) mm, finger abduction x1, thumb_abd +0 deg;
+  full-protocol result FAIL: VF1: 0 of ['palm'] touch the object (none; digits none), need 1
+  link(s) on 1 digit(s); VF2: 5 of ['index_proximal', 'index_middle', 'index_distal',
+  'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle',
+  'ring_distal', 'little_proximal', 'little_middle', 'little_distal'].

@@ -25,5 +25,5 @@ notes: >-
   other fingers open; pregrasp opened 25 deg, approach offset [-40, 0, 0] mm (least sweep
   clearance 2.9 mm), squeeze 12 deg past the grasp. Tuned by `dexgrasp plan tune` (protocol
   dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts):
-  squeeze file deg, offset (0.0, 0.2, 3.0) mm, finger abduction x1, thumb_abd +0 deg; full-
-  protocol result PASS.
+  squeeze file deg, offset (0.0, 0.2, 3.0) mm, finger abduction x1, thumb_abd +0 deg;
+  full-protocol result PASS.

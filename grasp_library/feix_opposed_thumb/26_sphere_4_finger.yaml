@@ -25,8 +25,8 @@ notes: >-
   other fingers curled; pregrasp opened 25 deg, approach offset [-40, 0, 0] mm (least sweep
   clearance 1.6 mm), squeeze 12 deg past the grasp. Tuned by `dexgrasp plan tune` (protocol
   dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 16 screened rollouts):
-  squeeze file deg, offset (4.0, 0.0, 0.0) mm, finger abduction x0, thumb_abd +12 deg; full-
-  protocol result FAIL: VF2: 2 of ['index_proximal', 'index_middle', 'index_distal',
+  squeeze file deg, offset (4.0, 0.0, 0.0) mm, finger abduction x0, thumb_abd +12 deg;
+  full-protocol result FAIL: VF2: 2 of ['index_proximal', 'index_middle', 'index_distal',
   'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle',
   'ring_distal'] touch the object (middle_distal, ring_distal; digits middle, ring), need 3
   link(s) on 3 digit(s); disturbance +x: object prim_sphere_70 flu.

@@ -15,12 +15,13 @@ import numpy as np
 
 from dexgrasp.experiments.kinds.common import pyplot, save_figure
 from dexgrasp.experiments.registry import ExperimentKind, TrialSpec, register
+from dexgrasp.grasping.protocol import PROTOCOLS
 
 PARAMS = {
     "library": (str, "grasp_library/feix", "posture folder (relative to the repository)"),
     "files": (list, [], "posture files to run (default: every *.yaml in the folder)"),
-    "protocol": (str, "dexgrasp", "validation protocol: dexgrasp, dexgraspbench, dexgraspnet2, "
-                                  "hard, lenient"),
+    "protocol": {"type": "string", "default": "dexgrasp", "enum": list(PROTOCOLS),
+                 "description": "validation protocol (grasp_library/README.md)"},
     "render": (bool, True, "save a picture of each grasped state"),
     "image_px": (int, 240, "picture size [px]", 64, 1024),
     "pose_noise_mm": (float, 0.0, "std of a Gaussian shift of the palm [mm] per palm axis, for "
@@ -127,6 +128,61 @@ def _rate(records, key) -> dict[str, str]:
     return {k: f"{v[0]}/{v[1]}" for k, v in sorted(out.items())}
 
 
+#: failure modes of a grasp trial, in the order the protocol meets them; a failed trial is
+#: counted under the first that applies (see :func:`failure_mode`)
+FAILURE_MODES = (
+    "error",                   # the trial raised (status != ok)
+    "approach presses",        # the palm's approach pressed the fixed object (> 1 N)
+    "rollout failed",          # a physics blow-up or a joint far past its limit
+    "no contact once settled",  # nothing touches the object after the settle (the fixture
+    #                             let go): the grasp pushed it out, or it floats in a loose cage
+    "penetration",             # python-fcl finds the hand deeper in the object than allowed
+    "self-collision",          # non-adjacent hand links touch
+    "slips under disturbance",  # held at rest, but a push moves it past the drift/rotation limit
+    "wrong contacts",          # held, but not by the posture's virtual fingers
+    "other",
+)
+
+
+def failure_mode(record) -> str | None:
+    """The first :data:`FAILURE_MODES` entry a trial record meets (None if it passed): read
+    from its reasons and its settled contacts, so a reader sees at a glance why misses miss."""
+    if record.get("status") != "ok":
+        return "error"
+    if record.get("passed"):
+        return None
+    m = record.get("metrics") or {}
+    reasons = list(m.get("reasons") or [])
+    if not reasons and record.get("reason"):
+        reasons = str(record["reason"]).split("; ")
+    if any(r.startswith("approach presses") for r in reasons):
+        return "approach presses"
+    if any(r.startswith(("rollout:", "settle:")) for r in reasons):
+        return "rollout failed"
+    if not m.get("contact_links"):
+        return "no contact once settled"
+    if any(r.startswith("penetration") for r in reasons):
+        return "penetration"
+    if any(r.startswith("self-collision") for r in reasons):
+        return "self-collision"
+    if any(r.startswith(("disturbance", "lift")) for r in reasons):
+        return "slips under disturbance"
+    if any(r.startswith("VF") for r in reasons):
+        return "wrong contacts"
+    return "other"
+
+
+def _failure_modes(records) -> dict[str, str]:
+    """``{mode: "n: trial, trial, ..."}`` over the failed trials, in :data:`FAILURE_MODES`
+    order (modes no trial meets are left out)."""
+    by: dict[str, list[str]] = {}
+    for r in records:
+        mode = failure_mode(r)
+        if mode:
+            by.setdefault(mode, []).append(str(r["trial_id"]))
+    return {k: f"{len(by[k])}: {', '.join(sorted(by[k]))}" for k in FAILURE_MODES if k in by}
+
+
 def summarize(config, records):
     ok = [r for r in records if r.get("status") == "ok"]
     by_cat: dict[str, list[int]] = {}
@@ -139,6 +195,7 @@ def summarize(config, records):
             "passed": sum(bool(r["passed"]) for r in ok), "total": len(records),
             "by_category": {k: f"{v[0]}/{v[1]}" for k, v in sorted(by_cat.items())},
             "by_type": _rate(ok, "feix_type"), "by_object": _rate(ok, "object"),
+            "failure_modes": _failure_modes(records),
             "failures": {r["trial_id"]: r.get("reason") for r in records if not r["passed"]},
             # approaches that run into the object (> 1 N while the palm moves in; the fixture
             # carries it): a free object would be knocked away (see the dexgraspbench preset)
