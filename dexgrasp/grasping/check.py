@@ -259,7 +259,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         tr = r.run(frames[:cut])
         if r.wrist_stopped_t is not None:
             res.approach_stop_mm = round(float(np.linalg.norm(
-                T_w_palm[:3, 3] - r._wrist_T[:3, 3])) * 1e3, 3)
+                T_w_palm[:3, 3] - r.wrist_T[:3, 3])) * 1e3, 3)
         _record_approach(res, r, tr, t0 + kf[0].duration_s)
         cap = proto.max_approach_contact_n
         if cap is not None and (res.approach_contact_n or 0.0) > cap:

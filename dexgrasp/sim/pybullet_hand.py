@@ -120,12 +120,17 @@ def set_joint_angles(hand: PyBulletHand, q20) -> None:
         p.resetJointState(hand.body_id, idx, float(v), 0.0, physicsClientId=hand.client_id)
 
 
+def palm_pose(hand: PyBulletHand) -> np.ndarray:
+    """``T_world_palm`` (4, 4): the base link's frame (PyBullet reports its COM frame)."""
+    pos, quat = p.getBasePositionAndOrientation(hand.body_id, physicsClientId=hand.client_id)
+    return pose_to_matrix(pos, quat) @ np.linalg.inv(hand.T_palm_inertial)
+
+
 def link_poses(hand: PyBulletHand) -> dict[str, np.ndarray]:
     """``{link name: T_world_link (4, 4)}`` of every URDF link frame, tips included."""
     cid, body = hand.client_id, hand.body_id
-    pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=cid)
     out = {}
-    base = pose_to_matrix(pos, quat) @ np.linalg.inv(hand.T_palm_inertial)
+    base = palm_pose(hand)
     names = [n for n, i in hand.link_index.items() if i >= 0]
     states = p.getLinkStates(body, [hand.link_index[n] for n in names],
                              computeForwardKinematics=True, physicsClientId=cid)

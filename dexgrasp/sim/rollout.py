@@ -24,7 +24,13 @@ import pybullet as p
 from dexgrasp.actuation.motor_layer import MotorLayer
 from dexgrasp.hand.names import JOINT_NAMES
 from dexgrasp.sim.drive import HandDrive
-from dexgrasp.sim.pybullet_hand import link_poses, load_hand, set_base_pose, set_joint_angles
+from dexgrasp.sim.pybullet_hand import (
+    link_poses,
+    load_hand,
+    palm_pose,
+    set_base_pose,
+    set_joint_angles,
+)
 from dexgrasp.sim.world import World, WorldConfig
 
 __all__ = ["Keyframe", "Trace", "Rollout", "TrialFailure", "JOINT_LIMIT_SLACK"]
@@ -172,10 +178,11 @@ class Rollout:
         self.channel_hooks: dict[str, Callable[[Rollout], np.ndarray | float]] = {}
         self.step_hooks: list[Callable[[Rollout, float], None]] = []
         #: a guarded move: while a keyframe ramps the wrist, this is asked every step and,
-        #: once it returns True, the wrist holds the palm's position at that instant (a real
-        #: arm stopping on its wrist force sensor; the orientation stays the commanded one)
-        #: for the rest of the rollout; the time it stopped is ``wrist_stopped_t`` [s] (None:
-        #: it never did)
+        #: once it returns True, the wrist holds the palm's position of the step before (a
+        #: real arm stopping on its wrist force sensor; holding the palm pressed in would
+        #: leave the contact and the arm's constraint fighting; the orientation stays the
+        #: commanded one) for the rest of the rollout; the time it stopped is
+        #: ``wrist_stopped_t`` [s] (None: it never did)
         self.wrist_guard: Callable[[Rollout], bool] | None = None
         self.wrist_stopped_t: float | None = None
 
@@ -233,30 +240,27 @@ class Rollout:
                 self.motors.set_powered(kf.powered)
                 n = int(round(kf.duration_s / self.world.dt))
                 n_move = max(1, int(round(kf.move_s / self.world.dt)))
-                T_to = T_prev if kf.wrist is None else np.asarray(kf.wrist, float)
-                if self.wrist_stopped_t is not None:
-                    T_to = T_prev      # a guarded move that stopped does not start again
-                guarded = self.wrist_guard is not None and kf.wrist is not None
-                palm_prev = self.link_poses()["palm"][:3, 3].copy() if guarded else None
+                # no wrist move, or a guarded move that stopped: the wrist stays
+                ramp = kf.wrist is not None and self.wrist_stopped_t is None
+                T_to = np.asarray(kf.wrist, float) if ramp else T_prev
+                guard = self.wrist_guard if ramp else None
+                palm_prev = palm_pose(self.hand)[:3, 3] if guard else None
                 for i in range(n):
                     w = min(1.0, (i + 1) / n_move)
                     if i < n_move:  # the target ramp; then it stays
                         self.motors.set_targets(a_from + w * (a_to - a_from))
-                    if kf.wrist is not None and self.wrist_stopped_t is None:
-                        if self.wrist_guard is not None and self.wrist_guard(self):
-                            self.wrist_stopped_t = self.world.t
-                            # it holds the palm where it was a step ago, before the force
-                            # crossed the threshold (holding it pressed in would leave the
-                            # contact and the arm's constraint fighting)
-                            T_to = T_to.copy()
-                            T_to[:3, 3] = palm_prev
-                            self._wrist(T_to)
-                        else:
-                            if guarded:
-                                palm_prev = self.link_poses()["palm"][:3, 3].copy()
-                            T = T_to.copy()
-                            T[:3, 3] = T_prev[:3, 3] + w * (T_to[:3, 3] - T_prev[:3, 3])
-                            self._wrist(T)
+                    if guard and guard(self):          # it stops: see ``wrist_guard``
+                        self.wrist_stopped_t = self.world.t
+                        T_to = T_to.copy()
+                        T_to[:3, 3] = palm_prev
+                        self._wrist(T_to)
+                        ramp = guard = False
+                    elif ramp:
+                        if guard:
+                            palm_prev = palm_pose(self.hand)[:3, 3]
+                        T = T_to.copy()
+                        T[:3, 3] = T_prev[:3, 3] + w * (T_to[:3, 3] - T_prev[:3, 3])
+                        self._wrist(T)
                     for hook in self.step_hooks:
                         hook(self, self.world.t)
                     (q, qd, a, ad, drive), fresh = self.drive.apply(self.world.t)
@@ -310,6 +314,12 @@ class Rollout:
         p.restoreState(stateId=state, physicsClientId=self.cid)
         self.drive.restore(drive)
         self.world.t = t
+
+    @property
+    def wrist_T(self) -> np.ndarray:
+        """The commanded wrist (palm) pose (4x4, world): where the last wrist move ended, or
+        where a guarded one stopped."""
+        return self._wrist_T
 
     def set_wrist(self, T) -> None:
         """Place the wrist (palm) at ``T`` (4x4, world) now; later wrist ramps start here."""

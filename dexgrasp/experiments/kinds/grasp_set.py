@@ -152,9 +152,7 @@ def failure_mode(record) -> str | None:
     if record.get("passed"):
         return None
     m = record.get("metrics") or {}
-    reasons = list(m.get("reasons") or [])
-    if not reasons and record.get("reason"):
-        reasons = str(record["reason"]).split("; ")
+    reasons = m.get("reasons") or []
     if any(r.startswith("approach presses") for r in reasons):
         return "approach presses"
     if any(r.startswith(("rollout:", "settle:")) for r in reasons):
