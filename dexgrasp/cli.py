@@ -205,10 +205,12 @@ def hand_kapandji(ctx, seed, tol_mm, as_json):
 @click.pass_context
 def hand_opposition(ctx, gaps, mu, seed, starts, as_json):
     """Best pad-to-pad pinch of the thumb with each finger against the friction cone."""
-    from dexgrasp.analysis.opposition import DEFAULT_GAPS_MM, pinch_opposition
-    res = pinch_opposition(_kin(ctx), gaps_mm=gaps or DEFAULT_GAPS_MM, mu=mu, seed=seed,
+    from dexgrasp.analysis.opposition import DEFAULT_GAPS_MM, facing_axes, pinch_opposition
+    kin = _kin(ctx)
+    res = pinch_opposition(kin, gaps_mm=gaps or DEFAULT_GAPS_MM, mu=mu, seed=seed,
                            n_starts=starts)
     d = res.to_dict()
+    d["facing_axis_from_palm_z_deg"] = facing_axes(kin, seed=seed)
     if as_json:
         click.echo(_dump(d))
         return
@@ -221,6 +223,10 @@ def hand_opposition(ctx, gaps, mu, seed, starts, as_json):
                    f"{pr['finger_angle_deg']:16.1f}  {pr['margin_deg']:+10.1f}  "
                    f"{pr['others']:6s}  "
                    f"{_pinch_hits(pr)}")
+    click.echo("exact-facing axis (thumb x finger flexion axes) from the palm's +z over the "
+               "workspace, median / 95% / max [deg]:")
+    for f, a in d["facing_axis_from_palm_z_deg"].items():
+        click.echo(f"  {f:7s} {a['median_deg']:5.1f} / {a['p95_deg']:5.1f} / {a['max_deg']:5.1f}")
 
 
 # ---- dexgrasp design ... ------------------------------------------------------------------

@@ -54,3 +54,32 @@ def test_cli_opposition_json_and_bad_gap():
     assert [p["finger"] for p in d["pinches"]] == ["index", "middle", "ring", "little"]
     bad = CliRunner().invoke(cli, ["hand", "opposition", "--gap-mm", "0"])
     assert bad.exit_code == 2 and "gap-mm" in bad.output
+
+
+def test_builtin_thumb_plane_contains_its_abduction_axis_so_facing_stays_near_palm_z():
+    """The derivation in the module docstring, checked on the model: the built-in thumb's
+    abduction axis is its own long axis (hand file: cmc_abd_axis [0, 0, 1], flexion axes +y),
+    so the thumb's distal flexion axis is perpendicular to that palm-fixed axis in every
+    configuration, and the exact-facing axis of thumb and finger pads stays near the palm's +z
+    (measured 24.6-30.5 deg at most over 2000 samples; the fingers' abduction, 30-40 deg of
+    range, is what lets it lean). The opposed-thumb variant's oblique axis frees it (95th
+    percentile 56-59 deg)."""
+    from pathlib import Path
+
+    from dexgrasp.analysis.opposition import facing_axes
+    from dexgrasp.hand.spec import HandSpec
+    from dexgrasp.kinematics.chain import transform
+
+    kin = HandKinematics.default()
+    m = kin.spec.mounts["thumb"]
+    a = transform(m.xyz, m.rpy)[:3, :3] @ np.array(kin.spec.thumb_cmc_abd_axis)
+    A = kin.sample_actuators(200, 3)
+    y = kin.forward(kin.actuators_to_joints(A, check=False))["thumb_tip"][:, :3, 1]
+    assert np.abs(y @ a).max() < 1e-9
+    built = facing_axes(kin, n_samples=500, seed=0)
+    assert all(v["max_deg"] < 35.0 for v in built.values())
+    variant = facing_axes(HandKinematics(HandSpec.load(
+        Path(__file__).parents[1] / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml")),
+        n_samples=500, seed=0)
+    assert all(v["p95_deg"] > 45.0 for v in variant.values())
+    assert facing_axes(kin, n_samples=500, seed=0) == built          # seeded

@@ -23,6 +23,19 @@ collisions. The result's ``margin_deg`` = ``atan(mu)`` - worst angle: positive m
 that width can hold by friction alone at the pads' centres, negative that no posture of this
 hand can (an object pinched there is squeezed out).
 
+Why a hand can fail this (:func:`facing_axes`): each pad normal is perpendicular to its own
+digit's last flexion axis (the ``{digit}_tip`` frame's +y), so two pads can face each other
+exactly only along ``y_thumb x y_finger`` (when the two axes are not parallel). In the built-in
+hand the thumb's CMC abduction axis is the thumb's own long axis and its three flexion axes are
+parallel and perpendicular to it, so the thumb's flexion axis stays perpendicular to that
+palm-fixed axis (about the palm's +z) in every configuration, as the fingers' flexion axes stay
+nearly perpendicular to +z too (their abduction tilts them by at most the abduction angle): the
+facing axis is then confined near the palm's +z. Pads facing along +z mean a finger pad turned
+to the wrist and a thumb pad turned to the fingertips: a thumb curled 230 deg or more (its
+three flexion joints summed; 270 deg to face exactly, of the 275 it has), which collides before
+its pad reaches a finger's. An oblique abduction axis (``dexgrasp design thumb-mount``) frees
+the facing axis.
+
 Frames: palm frame (``dexgrasp/hand/data/dexlink.yaml``); angles reported in degrees.
 """
 
@@ -36,7 +49,8 @@ from scipy.optimize import least_squares
 
 from dexgrasp.hand.names import ACTUATOR_NAMES, LONG_FINGERS
 
-__all__ = ["PinchResult", "OppositionResult", "pinch_opposition", "DEFAULT_GAPS_MM"]
+__all__ = ["PinchResult", "OppositionResult", "pinch_opposition", "facing_axes",
+           "DEFAULT_GAPS_MM"]
 
 DEFAULT_GAPS_MM = (5.0, 20.0, 40.0)
 _N_STARTS = 16
@@ -201,3 +215,26 @@ def pinch_opposition(kin, *, gaps_mm=DEFAULT_GAPS_MM, mu: float | None = None, s
             # collision-free first, then the larger margin
             out.append(max(tries, key=lambda t: (t.collision_free, t.margin_deg)))
     return OppositionResult(float(mu), cone, seed, tuple(out))
+
+
+def facing_axes(kin, *, fingers=LONG_FINGERS, n_samples: int = 2000,
+                seed: int = 0) -> dict[str, dict[str, float]]:
+    """Per finger, how far from the palm's +z the axis along which its pad and the thumb's
+    can face each other exactly (``unit(y_thumb_tip x y_finger_tip)``, module docstring) gets
+    over ``n_samples`` uniform actuator samples (seeded): ``{finger: {median_deg, p95_deg,
+    max_deg}}``, the angle folded to 0-90 deg (the axis has no sign). Positions are ignored:
+    this says which directions a pinch can be along at all, :func:`pinch_opposition` whether
+    one closes there."""
+    A = kin.sample_actuators(n_samples, seed)
+    P = kin.forward(kin.actuators_to_joints(A, check=False))
+    yt = P["thumb_tip"][:, :3, 1]
+    out = {}
+    for f in fingers:
+        e = np.cross(yt, P[f"{f}_tip"][:, :3, 1])
+        n = np.linalg.norm(e, axis=1)
+        keep = n > 1e-6
+        ang = np.degrees(np.arccos(np.clip(np.abs(e[keep, 2]) / n[keep], 0.0, 1.0)))
+        out[f] = {"median_deg": round(float(np.median(ang)), 1),
+                  "p95_deg": round(float(np.percentile(ang, 95)), 1),
+                  "max_deg": round(float(ang.max()), 1)}
+    return out

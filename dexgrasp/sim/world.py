@@ -28,7 +28,11 @@ class WorldConfig:
     friction: lateral (Coulomb) friction coefficient of every contact (hand pads on printed
         or rubbered surfaces: 0.8); PyBullet combines two bodies' coefficients by product,
         so each body gets sqrt(friction) and a pair gets ``friction``.
-    spinning_friction, rolling_friction: torsional and rolling friction coefficients [m].
+    spinning_friction, rolling_friction: torsional and rolling friction coefficients [m], per
+        body. Bullet combines a pair's spinning friction as ``s0 * f1 + s1 * f0``, with ``f``
+        each body's lateral coefficient (``sqrt(friction)`` here; btManifoldResult::
+        calculateCombinedSpinningFriction), so 0.002 m per body gives a contact pair
+        ``2 * 0.002 * sqrt(0.8)`` = 3.6 mm, not 2 mm.
     restitution: 0 (no bounce).
     contact_erp, joint_erp: error reduction of contacts and of joint constraints.
     collision_margin_m: Bullet's convex-shape margin [m] for base bodies (the palm and the
