@@ -91,9 +91,9 @@ def planned_object_in_palm(posture) -> np.ndarray:
 
 
 def _object_in_palm(r, body) -> np.ndarray:
-    from dexgrasp.sim.pybullet_hand import pose_to_matrix
+    from dexgrasp.sim.pybullet_hand import palm_pose, pose_to_matrix
     pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)
-    return np.linalg.inv(r.link_poses()["palm"]) @ pose_to_matrix(pos, quat)
+    return np.linalg.inv(palm_pose(r.hand)) @ pose_to_matrix(pos, quat)
 
 
 def _contacts(r, body):
@@ -117,19 +117,14 @@ def _net_force_palm(r, body) -> np.ndarray:
     F = np.zeros(3)
     for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
         F += -c[9] * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
-    return r.link_poses()["palm"][:3, :3].T @ F
+    from dexgrasp.sim.pybullet_hand import palm_pose
+    return palm_pose(r.hand)[:3, :3].T @ F
 
 
-def _object_force_n(r, body) -> float:
-    """Summed hand-object contact normal force [N] now (what a wrist force sensor feels)."""
+def _contact_n(r, body) -> float:
+    """Summed PyBullet contact normal force [N] now between the hand and ``body``: the object
+    (what a wrist force sensor feels) or the hand itself (its links pressing each other)."""
     return float(sum(c[9] for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body,
-                                                        physicsClientId=r.cid)))
-
-
-def _self_contact_n(r) -> float:
-    """Summed normal force [N] of PyBullet contacts between the hand's own links."""
-    hid = r.hand.body_id
-    return float(sum(c[9] for c in p.getContactPoints(bodyA=hid, bodyB=hid,
                                                         physicsClientId=r.cid)))
 
 
@@ -254,7 +249,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             cut = next((i for i, k in enumerate(kf) if k.stage == proto.release), cut)
         if proto.approach_guard_n is not None:   # the arm stops on its wrist force sensor
             guard = proto.approach_guard_n
-            r.wrist_guard = lambda rr: _object_force_n(rr, body) > guard
+            r.wrist_guard = lambda rr: _contact_n(rr, body) > guard
         t0 = r.world.t
         tr = r.run(frames[:cut])
         if r.wrist_stopped_t is not None:
@@ -277,7 +272,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             return (res, r) if keep_open else res
         links, _, _ = _contacts(r, body)   # end of the squeeze: what it presses on
         res.squeeze_contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
-        res.hand_self_contact_n = round(_self_contact_n(r), 4)
+        res.hand_self_contact_n = round(_contact_n(r, r.hand.body_id), 4)
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
             r.grasp_snapshot = r.save()
         if fix is not None:
@@ -410,9 +405,10 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
 
 
 def _lift(r, body, squeeze, proto, res, powered=True) -> None:
+    from dexgrasp.sim.pybullet_hand import palm_pose
     from dexgrasp.sim.rollout import Keyframe
     z0 = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)[0][2]
-    T = r.link_poses()["palm"].copy()
+    T = palm_pose(r.hand)
     T[2, 3] += proto.lift_m
     tr = r.run([Keyframe(squeeze, proto.lift_s, move_s=proto.lift_s, wrist=T, powered=powered,
                          label="lift"),
