@@ -308,10 +308,11 @@ def main(argv=None) -> int:
     return rc if isinstance(rc, int) else 0
 
 
-from dexgrasp.cli_run import report_cmd, run_group  # noqa: E402
+from dexgrasp.cli_run import compare_cmd, report_cmd, run_group  # noqa: E402
 
 cli.add_command(run_group)
 cli.add_command(report_cmd)
+cli.add_command(compare_cmd)
 cli.add_command(__import__("dexgrasp.cli_library").cli_library.library_group)
 __import__("dexgrasp.cli_grasp")  # adds `library check` to the library group
 cli.add_command(__import__("dexgrasp.cli_plan").cli_plan.plan_group)

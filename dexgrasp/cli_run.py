@@ -156,3 +156,39 @@ def report_cmd(run_dir, as_json):
     _print_summary(run_dir, summary, as_json)
     if "summary_error" in summary or "plot_error" in summary:
         raise click.exceptions.Exit(1)
+
+
+@click.command("compare")
+@click.argument("run_a", type=click.Path(file_okay=False))
+@click.argument("run_b", type=click.Path(file_okay=False))
+@click.option("--metric", "metrics", multiple=True, metavar="NAME",
+              help="A per-trial metric to compare (repeatable; default drift_mm, "
+                   "rotation_deg, epsilon).")
+@click.option("--only-changes", is_flag=True,
+              help="List only the trials that pass in one run and not the other.")
+@click.option("--fail-on-regression", is_flag=True,
+              help="Exit 1 if a trial that passed in RUN_A fails in RUN_B (or is missing).")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_json):
+    """Compare two runs of one experiment kind trial by trial: pass/fail in each, metrics A -> B.
+
+    Trials are matched by id (a library's file names), so the same library on two hands, under
+    two protocols, or before and after an edit line up. Nothing is re-run.
+    """
+    from dexgrasp.report.compare import (
+        METRICS,
+        compare_runs,
+        comparison_json,
+        format_comparison,
+    )
+    cmp = compare_runs(run_a, run_b, metrics or METRICS)
+    click.echo(comparison_json(cmp) if as_json else
+               format_comparison(cmp, only_changes=only_changes))
+    if fail_on_regression:
+        lost = [t["trial_id"] for t in cmp["trials"]
+                if t["a"] == "pass" and t["b"] != "pass"]
+        if lost:
+            if not as_json:
+                click.echo(f"regression: {len(lost)} trial(s) passed in A and not in B: "
+                           + ", ".join(lost), err=True)
+            raise click.exceptions.Exit(1)

@@ -1,12 +1,13 @@
-# The pad-opposition Feix types on the opposed-thumb design variant
+# All 33 Feix types on the opposed-thumb design variant
 # (dexgrasp/hand/data/dexlink_opposed_thumb.yaml, made by `dexgrasp design thumb-mount`): the
 # same default protocol as experiments/feix_taxonomy.yaml, postures from
-# grasp_library/feix_opposed_thumb (ported from grasp_library/feix by `dexgrasp plan thumb`,
-# `dexgrasp plan pad` and `dexgrasp plan tune --spec`; recipe in grasp_library/README.md).
-# Compare with the same types on the built-in hand in feix_taxonomy.
+# grasp_library/feix_opposed_thumb, ported from grasp_library/feix (the 15 pad types by
+# `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`; the 18 palm and side types by
+# `plan thumb` alone, some then `plan tune --spec` or `plan approach --spec`; recipe in
+# grasp_library/README.md). Compare type by type with feix_taxonomy (the built-in hand).
 experiment: grasp_set
 name: feix_opposed_thumb
-description: Pad-opposition Feix postures on the opposed-thumb variant, default protocol
+description: The 33 Feix postures on the opposed-thumb variant, default protocol
 seed: 0
 hand:
   spec: ../dexgrasp/hand/data/dexlink_opposed_thumb.yaml   # relative to this file

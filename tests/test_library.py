@@ -323,6 +323,13 @@ def test_opposed_thumb_library_holds_feix_types_that_validate():
         assert p.read_text().splitlines()[0] == SCHEMA_COMMENT, p.name
 
 
+def test_opposed_thumb_library_covers_the_whole_taxonomy():
+    """Every Feix type has its posture for the opposed-thumb variant, under the same file name
+    as in grasp_library/feix, so feix_opposed_thumb compares with feix_taxonomy type by type."""
+    assert [p.name for p in OPPOSED_FILES] == [p.name for p in sorted(LIB.glob("*.yaml"))]
+    assert len(OPPOSED_FILES) == 33
+
+
 def test_opposed_thumb_experiment_names_its_hand_and_library():
     from pathlib import Path
 

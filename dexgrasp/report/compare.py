@@ -1,0 +1,146 @@
+"""Trial-by-trial comparison of two runs of one experiment kind (``dexgrasp compare A B``).
+
+:func:`compare_runs` reads two run directories (``manifest.json`` and ``trials.jsonl`` only;
+nothing is re-run), matches their trials by ``trial_id`` and reports, per trial, pass or fail
+in each run, the first failure reason and chosen metrics with their change (B - A); and for the
+pair of runs the pass counts, how the trials moved (pass in both, only in A, only in B, in
+neither, present in one run only) and where their configurations differ. Typical uses: one
+library on two hands (``feix_taxonomy`` against ``feix_opposed_thumb``, whose files share their
+names), one library under two protocols (``--set params.protocol=hard``), and a run before and
+after an edit, where ``dexgrasp compare --fail-on-regression`` exits 1 if a trial that passed
+in A fails in B.
+
+Metrics are read from each record's ``metrics`` mapping in the units the experiment reports
+them (for ``grasp_set``: ``drift_mm`` [mm], ``rotation_deg`` [deg], ``epsilon`` [-]).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from dexgrasp.errors import InputError
+from dexgrasp.experiments.runner import TRIALS, load_manifest, read_trials
+
+__all__ = ["compare_runs", "format_comparison", "comparison_json", "METRICS", "CHANGES"]
+
+#: metrics compared by default (``grasp_set`` records; other kinds name theirs)
+METRICS = ("drift_mm", "rotation_deg", "epsilon")
+#: how a trial moved from run A to run B
+CHANGES = ("both", "only_a", "only_b", "neither", "missing")
+_LABEL = {"both": "pass in both", "only_a": "only in A", "only_b": "only in B",
+          "neither": "in neither", "missing": "in one run only"}
+
+
+def _load(run_dir) -> tuple[dict, dict, dict]:
+    manifest = load_manifest(run_dir)
+    records = read_trials(Path(run_dir) / TRIALS)
+    cfg = manifest.get("config") or {}
+    info = {"dir": str(run_dir), "experiment": manifest.get("experiment"),
+            "name": manifest.get("name"),
+            "hand_spec": (cfg.get("hand") or {}).get("spec") or "builtin",
+            "protocol": (cfg.get("params") or {}).get("protocol"),
+            "git_commit": manifest.get("git_commit"), "trials": len(records),
+            "planned": len(manifest.get("trial_ids") or records),
+            "passed": sum(r.get("passed") is True for r in records)}
+    return manifest, info, {r["trial_id"]: r for r in records}
+
+
+def _config_diff(a, b, path="") -> list[str]:
+    """Dotted keys whose values differ between two configurations."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return [d for k in dict.fromkeys([*a, *b])
+                for d in _config_diff(a.get(k), b.get(k), f"{path}.{k}" if path else str(k))]
+    return [] if a == b else [path or "<config>"]
+
+
+def _number(rec, key):
+    v = ((rec or {}).get("metrics") or {}).get(key)
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
+
+
+def _state(rec) -> str:
+    if rec is None:
+        return "missing"
+    if rec.get("status") == "error":
+        return "error"
+    return "pass" if rec.get("passed") is True else "fail"
+
+
+def compare_runs(run_a, run_b, metrics=METRICS) -> dict:
+    """Compare two run directories trial by trial (see the module docstring)::
+
+        {"a": {dir, experiment, name, hand_spec, protocol, git_commit, trials, planned,
+               passed}, "b": {...}, "config_differences": [dotted keys],
+         "counts": {change: n}, "metrics": [names],
+         "trials": [{trial_id, a, b, change, reason_a, reason_b,
+                     <metric>: {a, b, delta}}]}
+
+    Trials are in A's planned order, then those only B has. Raises InputError if either is
+    not a run directory or the two are of different experiment kinds.
+    """
+    ma, ia, ta = _load(run_a)
+    mb, ib, tb = _load(run_b)
+    if ia["experiment"] != ib["experiment"]:
+        raise InputError(f"cannot compare a {ia['experiment']} run ({run_a}) with a "
+                         f"{ib['experiment']} run ({run_b})")
+    order = list(dict.fromkeys([*(ma.get("trial_ids") or []), *ta,
+                                *(mb.get("trial_ids") or []), *tb]))
+    counts = dict.fromkeys(CHANGES, 0)
+    rows = []
+    for tid in order:
+        ra, rb = ta.get(tid), tb.get(tid)
+        sa, sb = _state(ra), _state(rb)
+        if "missing" in (sa, sb):
+            change = "missing"
+        else:
+            change = {(True, True): "both", (True, False): "only_a",
+                      (False, True): "only_b", (False, False): "neither"}[
+                          (sa == "pass", sb == "pass")]
+        counts[change] += 1
+        row = {"trial_id": tid, "a": sa, "b": sb, "change": change,
+               "reason_a": (ra or {}).get("reason"), "reason_b": (rb or {}).get("reason")}
+        for k in metrics:
+            va, vb = _number(ra, k), _number(rb, k)
+            row[k] = {"a": va, "b": vb,
+                      "delta": None if va is None or vb is None else vb - va}
+        rows.append(row)
+    return {"a": ia, "b": ib, "config_differences": _config_diff(ma.get("config"),
+                                                                 mb.get("config")),
+            "counts": counts, "metrics": list(metrics), "trials": rows}
+
+
+def _fmt(v) -> str:
+    return "-" if v is None else f"{v:.3g}" if abs(v) < 1 else f"{v:.1f}"
+
+
+def format_comparison(cmp: dict, *, only_changes: bool = False) -> str:
+    """Plain-text table of :func:`compare_runs`' result (``only_changes``: the trials whose
+    pass or fail differs between the runs, and those in one run only)."""
+    lines = []
+    for tag in ("a", "b"):
+        r = cmp[tag]
+        commit = (r["git_commit"] or "unknown")[:7]
+        lines.append(f"{tag.upper()}: {r['name']} ({r['dir']}), hand {r['hand_spec']}, "
+                     f"protocol {r['protocol']}, commit {commit}: {r['passed']} of "
+                     f"{r['trials']} passed" + ("" if r["trials"] == r["planned"]
+                                                else f" ({r['planned']} planned)"))
+    diffs = cmp["config_differences"]
+    lines.append("configs differ in: " + (", ".join(diffs) if diffs else "nothing"))
+    lines.append(" | ".join(f"{_LABEL[k]} {cmp['counts'][k]}" for k in CHANGES))
+    width = max([len(t["trial_id"]) for t in cmp["trials"]] + [5])
+    head = f"{'trial':<{width}}  {'A':<5} {'B':<5} " + "  ".join(
+        f"{m + ' A -> B':>22}" for m in cmp["metrics"])
+    lines += ["", head]
+    for t in cmp["trials"]:
+        if only_changes and t["change"] in ("both", "neither"):
+            continue
+        cells = "  ".join(f"{_fmt(t[m]['a']) + ' -> ' + _fmt(t[m]['b']):>22}"
+                          for m in cmp["metrics"])
+        mark = {"only_a": "  (lost in B)", "only_b": "  (gained in B)"}.get(t["change"], "")
+        lines.append(f"{t['trial_id']:<{width}}  {t['a']:<5} {t['b']:<5} {cells}{mark}")
+    return "\n".join(lines)
+
+
+def comparison_json(cmp: dict) -> str:
+    return json.dumps(cmp, indent=2, allow_nan=False)

@@ -1,0 +1,32 @@
+# yaml-language-server: $schema=../schema/posture.schema.json
+# Feix #2 Small Diameter on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
+# ported from grasp_library/feix by `dexgrasp plan thumb` and `plan tune --spec`;
+# judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
+feix: {id: 2, name: Small Diameter, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
+object: prim_cylinder_small
+hand_pose:            # the palm frame in the object frame
+  position_mm: [-32.6, -84.6, -0.8]
+  rpy_deg: [-90.0, 0.0, 0.0]
+approach:
+  offset_mm: [-40, 0, 0]
+  duration_s: 0.5
+keyframes:
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -48.0, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 120, index_pip: 88.5, middle_mcp: 120, middle_pip: 88.5, ring_mcp: 112, ring_pip: 89, little_mcp: 72.1, little_pip: 89, thumb_abd: -48.0, thumb_cmc: 50.46, thumb_mcp: 40.33, thumb_ip: 80.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -8.0, thumb_cmc: 10.46, thumb_mcp: 80.33, thumb_ip: 40.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 120.0, ring_pip: 89.02, little_mcp: 112.1, little_pip: 89.02}}
+expected_contacts:
+  - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
+  - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
+notes: >-
+  Power wrap of a 25 mm cylinder across the top of the palm near the finger bases: the fingers
+  close into a fist around it (this hand's fist closes just distal of the palm, so the palm
+  contact is marginal). The abducted thumb should close over the cylinder or the index and
+  middle middle phalanges; the search did not find a thumb contact, to be tuned. Ported from
+  grasp_library/feix by `dexgrasp plan thumb` (the thumb's four actuators re-solved for this
+  hand so its pad lands where the built-in thumb put it: worst keyframe pad error 31 mm, pad
+  normal 45.3 deg, thumb penetration 0.9 mm; the fingers, palm pose and object kept). Tuned by
+  `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 10 screened rollouts): squeeze 40 deg, offset
+  (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +12 deg; full-protocol result PASS.
+  `dexgrasp library check --spec` (protocol dexgrasp): PASS, drift 1.9 mm, rotation 5.6 deg,
+  epsilon 0.314.

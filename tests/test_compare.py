@@ -1,0 +1,82 @@
+"""`dexgrasp compare RUN_A RUN_B`: two stored runs matched trial by trial (nothing re-run)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from dexgrasp.cli import main
+from dexgrasp.errors import InputError
+from dexgrasp.report.compare import compare_runs
+
+
+def _run(path, trials, *, experiment="grasp_set", spec=None, protocol="dexgrasp"):
+    """A run directory as the runner leaves it: manifest.json and trials.jsonl."""
+    path.mkdir()
+    cfg = {"experiment": experiment, "name": path.name, "hand": {"spec": spec},
+           "params": {"protocol": protocol}}
+    (path / "manifest.json").write_text(json.dumps(
+        {"format": 1, "experiment": experiment, "name": path.name, "config": cfg,
+         "git_commit": "0123456789abcdef", "trial_ids": [t[0] for t in trials]}))
+    with open(path / "trials.jsonl", "w") as f:
+        for tid, passed, drift in trials:
+            f.write(json.dumps({"trial_id": tid, "status": "ok", "passed": passed,
+                                "reason": None if passed else f"{tid} slipped",
+                                "metrics": {"drift_mm": drift, "epsilon": 0.1}}) + "\n")
+    return path
+
+
+@pytest.fixture
+def runs(tmp_path):
+    a = _run(tmp_path / "a", [("01", True, 1.0), ("02", True, 2.0), ("03", False, 500.0),
+                              ("04", False, 400.0), ("05", True, 1.5)])
+    b = _run(tmp_path / "b", [("01", True, 1.5), ("02", False, 300.0), ("03", True, 3.0),
+                              ("04", False, 450.0)], spec="other.yaml")
+    return a, b
+
+
+def test_trials_are_matched_by_id_and_sorted_by_how_they_moved(runs):
+    cmp = compare_runs(*runs)
+    by = {t["trial_id"]: t for t in cmp["trials"]}
+    assert [t["trial_id"] for t in cmp["trials"]] == ["01", "02", "03", "04", "05"]
+    assert [by[i]["change"] for i in ("01", "02", "03", "04", "05")] == \
+        ["both", "only_a", "only_b", "neither", "missing"]
+    assert cmp["counts"] == {"both": 1, "only_a": 1, "only_b": 1, "neither": 1, "missing": 1}
+    assert by["02"]["drift_mm"] == {"a": 2.0, "b": 300.0, "delta": 298.0}
+    assert by["05"]["b"] == "missing" and by["05"]["drift_mm"]["delta"] is None
+    assert by["02"]["reason_b"] == "02 slipped"
+    assert (cmp["a"]["passed"], cmp["b"]["passed"]) == (3, 2)
+    assert cmp["config_differences"] == ["name", "hand.spec"]
+
+
+def test_a_run_compared_with_itself_has_no_change(runs):
+    cmp = compare_runs(runs[0], runs[0])
+    assert cmp["counts"]["only_a"] == cmp["counts"]["only_b"] == cmp["counts"]["missing"] == 0
+    assert all(t["drift_mm"]["delta"] == 0 for t in cmp["trials"])
+    assert cmp["config_differences"] == []
+
+
+def test_cli_table_json_and_regression_exit(runs, capsys):
+    a, b = map(str, runs)
+    assert main(["compare", a, b, "--only-changes"]) == 0
+    out = capsys.readouterr().out
+    assert "only in A 1" in out and "02" in out and "(lost in B)" in out
+    assert "\n01 " not in out            # passes in both: left out by --only-changes
+    assert main(["compare", a, b, "--json", "--metric", "drift_mm"]) == 0
+    assert json.loads(capsys.readouterr().out)["metrics"] == ["drift_mm"]
+    # 02 passed in A and fails in B, 05 is missing in B: both are regressions
+    assert main(["compare", a, b, "--fail-on-regression"]) == 1
+    assert "02, 05" in capsys.readouterr().err
+    assert main(["compare", a, a, "--fail-on-regression"]) == 0
+
+
+def test_bad_input_is_one_line_and_exit_2(runs, tmp_path, capsys):
+    a, _ = runs
+    other = _run(tmp_path / "c", [("01", True, 1.0)], experiment="fingertip_force")
+    with pytest.raises(InputError, match="cannot compare a grasp_set run"):
+        compare_runs(a, other)
+    assert main(["compare", str(a), str(tmp_path / "nowhere")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "not a run directory" in err
+    assert len(err.strip().splitlines()) == 1
