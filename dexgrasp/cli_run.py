@@ -168,8 +168,9 @@ def report_cmd(run_dir, as_json):
               help="List only the trials that pass in one run and not the other.")
 @click.option("--fail-on-regression", is_flag=True,
               help="Exit 1 if a trial that passed in RUN_A fails in RUN_B (or is missing).")
+@click.option("--markdown", "as_markdown", is_flag=True, help="A Markdown table instead of text.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_json):
+def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_markdown, as_json):
     """Compare two runs of one experiment kind trial by trial: pass/fail in each, metrics A -> B.
 
     Trials are matched by id (a library's file names), so the same library on two hands, under
@@ -180,10 +181,11 @@ def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_json
         compare_runs,
         comparison_json,
         format_comparison,
+        format_comparison_markdown,
     )
     cmp = compare_runs(run_a, run_b, metrics or METRICS)
-    click.echo(comparison_json(cmp) if as_json else
-               format_comparison(cmp, only_changes=only_changes))
+    fmt = format_comparison_markdown if as_markdown else format_comparison
+    click.echo(comparison_json(cmp) if as_json else fmt(cmp, only_changes=only_changes))
     if fail_on_regression:
         lost = [t["trial_id"] for t in cmp["trials"]
                 if t["a"] == "pass" and t["b"] != "pass"]

@@ -63,6 +63,9 @@ def test_cli_table_json_and_regression_exit(runs, capsys):
     out = capsys.readouterr().out
     assert "only in A 1" in out and "02" in out and "(lost in B)" in out
     assert "\n01 " not in out            # passes in both: left out by --only-changes
+    assert main(["compare", a, b, "--markdown"]) == 0
+    md = capsys.readouterr().out
+    assert "| 02 | pass | fail (lost in B) | 2.0 -> 300.0 |" in md and "| 01 | pass | pass |" in md
     assert main(["compare", a, b, "--json", "--metric", "drift_mm"]) == 0
     assert json.loads(capsys.readouterr().out)["metrics"] == ["drift_mm"]
     # 02 passed in A and fails in B, 05 is missing in B: both are regressions

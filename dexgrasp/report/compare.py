@@ -22,7 +22,8 @@ from pathlib import Path
 from dexgrasp.errors import InputError
 from dexgrasp.experiments.runner import TRIALS, load_manifest, read_trials
 
-__all__ = ["compare_runs", "format_comparison", "comparison_json", "METRICS", "CHANGES"]
+__all__ = ["compare_runs", "format_comparison", "format_comparison_markdown", "comparison_json",
+           "METRICS", "CHANGES"]
 
 #: metrics compared by default (``grasp_set`` records; other kinds name theirs)
 METRICS = ("drift_mm", "rotation_deg", "epsilon")
@@ -139,6 +140,29 @@ def format_comparison(cmp: dict, *, only_changes: bool = False) -> str:
                           for m in cmp["metrics"])
         mark = {"only_a": "  (lost in B)", "only_b": "  (gained in B)"}.get(t["change"], "")
         lines.append(f"{t['trial_id']:<{width}}  {t['a']:<5} {t['b']:<5} {cells}{mark}")
+    return "\n".join(lines)
+
+
+def format_comparison_markdown(cmp: dict, *, only_changes: bool = False) -> str:
+    """:func:`format_comparison` as Markdown: the two runs, the counts and a table."""
+    lines = []
+    for tag in ("a", "b"):
+        r = cmp[tag]
+        lines.append(f"- **{tag.upper()}**: `{r['name']}` (`{r['dir']}`), hand `{r['hand_spec']}`, "
+                     f"protocol `{r['protocol']}`, commit `{(r['git_commit'] or 'unknown')[:7]}`:"
+                     f" {r['passed']} of {r['trials']} passed")
+    diffs = cmp["config_differences"]
+    lines.append("- configs differ in: " + (", ".join(f"`{d}`" for d in diffs) if diffs
+                                              else "nothing"))
+    lines.append("- " + "; ".join(f"{_LABEL[k]}: {cmp['counts'][k]}" for k in CHANGES))
+    lines += ["", "| trial | A | B | " + " | ".join(f"{m} A -> B" for m in cmp["metrics"])
+              + " |", "|---|---|---|" + "---|" * len(cmp["metrics"])]
+    for t in cmp["trials"]:
+        if only_changes and t["change"] in ("both", "neither"):
+            continue
+        mark = {"only_a": " (lost in B)", "only_b": " (gained in B)"}.get(t["change"], "")
+        lines.append(f"| {t['trial_id']} | {t['a']} | {t['b']}{mark} | " + " | ".join(
+            f"{_fmt(t[m]['a'])} -> {_fmt(t[m]['b'])}" for m in cmp["metrics"]) + " |")
     return "\n".join(lines)
 
 
