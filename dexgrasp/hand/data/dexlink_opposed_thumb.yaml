@@ -2,7 +2,8 @@
 # mount and abduction axis from the opposition design search (`dexgrasp design thumb-mount`);
 # every other number is the built-in one. Use it with `dexgrasp hand --spec FILE ...`.
 # The grasp library is written for the built-in thumb; postures for this one need re-planning
-# (`dexgrasp plan thumb`, grasp_library/README.md).
+# (`dexgrasp plan thumb`, grasp_library/README.md). grasp_library/feix_opposed_thumb holds the
+# 33 Feix types re-planned for it (experiments/feix_opposed_thumb.yaml).
 #
 #
 # Units: lengths in millimetres (*_mm), angles in degrees (*_deg), masses in grams (*_g),
