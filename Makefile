@@ -34,7 +34,7 @@ demo: $(STAMP)
 	@echo "experiment reports: $(OUT)/runs/*/report.html (and report.md)"
 	@echo "the 33 Feix grasps (paper Fig. 7a): $(OUT)/runs/feix_taxonomy/report.html"
 	@echo "more: make daily (the everyday objects, ~50 min on 2 cores), make opposed (the 33 on the"
-	@echo "opposed-thumb variant, ~16 min, compared with the demo's run), make bench (speed figures)"
+	@echo "opposed-thumb variant, ~18 min, compared with the demo's run), make bench (speed figures)"
 
 daily: $(STAMP)
 	rm -rf $(OUT)/runs/daily_objects
