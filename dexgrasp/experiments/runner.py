@@ -162,12 +162,18 @@ class _TrialLog:
         os.close(self.fd)
 
 
-def _diff(a, b, path="") -> list[str]:
+def config_differences(a, b, path="") -> list[tuple[str, object, object]]:
+    """``(dotted key, value in a, value in b)`` of every leaf where two configurations
+    differ (``<config>`` when they differ at the top)."""
     if isinstance(a, dict) and isinstance(b, dict):
-        return [d for k in dict.fromkeys([*a, *b])
-                for d in _diff(a.get(k), b.get(k), f"{path}.{k}" if path else str(k))]
-    return [] if a == b else [f"{path or '<config>'}: {json.dumps(a)} in the run, "
-                              f"{json.dumps(b)} now"]
+        return [d for k in dict.fromkeys([*a, *b]) for d in config_differences(
+            a.get(k), b.get(k), f"{path}.{k}" if path else str(k))]
+    return [] if a == b else [(path or "<config>", a, b)]
+
+
+def _diff(a, b) -> list[str]:
+    return [f"{k}: {json.dumps(va)} in the run, {json.dumps(vb)} now"
+            for k, va, vb in config_differences(a, b)]
 
 
 def _default_run_dir(name: str) -> Path:

@@ -20,7 +20,7 @@ import json
 from pathlib import Path
 
 from dexgrasp.errors import InputError
-from dexgrasp.experiments.runner import TRIALS, load_manifest, read_trials
+from dexgrasp.experiments.runner import TRIALS, config_differences, load_manifest, read_trials
 
 __all__ = ["compare_runs", "format_comparison", "format_comparison_markdown", "comparison_json",
            "METRICS", "CHANGES"]
@@ -45,14 +45,6 @@ def _load(run_dir) -> tuple[dict, dict, dict]:
             "planned": len(manifest.get("trial_ids") or records),
             "passed": sum(r.get("passed") is True for r in records)}
     return manifest, info, {r["trial_id"]: r for r in records}
-
-
-def _config_diff(a, b, path="") -> list[str]:
-    """Dotted keys whose values differ between two configurations."""
-    if isinstance(a, dict) and isinstance(b, dict):
-        return [d for k in dict.fromkeys([*a, *b])
-                for d in _config_diff(a.get(k), b.get(k), f"{path}.{k}" if path else str(k))]
-    return [] if a == b else [path or "<config>"]
 
 
 def _number(rec, key):
@@ -106,61 +98,66 @@ def compare_runs(run_a, run_b, metrics=METRICS) -> dict:
             row[k] = {"a": va, "b": vb,
                       "delta": None if va is None or vb is None else vb - va}
         rows.append(row)
-    return {"a": ia, "b": ib, "config_differences": _config_diff(ma.get("config"),
-                                                                 mb.get("config")),
-            "counts": counts, "metrics": list(metrics), "trials": rows}
+    diffs = [k for k, _, _ in config_differences(ma.get("config"), mb.get("config"))]
+    return {"a": ia, "b": ib, "config_differences": diffs, "counts": counts,
+            "metrics": list(metrics), "trials": rows}
 
 
 def _fmt(v) -> str:
     return "-" if v is None else f"{v:.3g}" if abs(v) < 1 else f"{v:.1f}"
 
 
+_MARK = {"only_a": "(lost in B)", "only_b": "(gained in B)"}
+
+
+def _run_line(r: dict, q=lambda x: x) -> str:
+    """One run's heading: name, directory, hand, protocol, commit, passes (``q`` quotes)."""
+    planned = "" if r["trials"] == r["planned"] else f" ({r['planned']} planned)"
+    return (f"{q(r['name'])} ({q(r['dir'])}), hand {q(r['hand_spec'])}, protocol "
+            f"{q(r['protocol'])}, commit {q((r['git_commit'] or 'unknown')[:7])}: "
+            f"{r['passed']} of {r['trials']} passed{planned}")
+
+
+def _shown(cmp: dict, only_changes: bool):
+    """The trials listed: all, or with ``only_changes`` those passing in one run only and
+    those present in one run only."""
+    return [t for t in cmp["trials"]
+            if not (only_changes and t["change"] in ("both", "neither"))]
+
+
+def _moves(cmp: dict, sep: str) -> str:
+    return sep.join(f"{_LABEL[k]} {cmp['counts'][k]}" for k in CHANGES)
+
+
 def format_comparison(cmp: dict, *, only_changes: bool = False) -> str:
-    """Plain-text table of :func:`compare_runs`' result (``only_changes``: the trials whose
-    pass or fail differs between the runs, and those in one run only)."""
-    lines = []
-    for tag in ("a", "b"):
-        r = cmp[tag]
-        commit = (r["git_commit"] or "unknown")[:7]
-        lines.append(f"{tag.upper()}: {r['name']} ({r['dir']}), hand {r['hand_spec']}, "
-                     f"protocol {r['protocol']}, commit {commit}: {r['passed']} of "
-                     f"{r['trials']} passed" + ("" if r["trials"] == r["planned"]
-                                                else f" ({r['planned']} planned)"))
-    diffs = cmp["config_differences"]
-    lines.append("configs differ in: " + (", ".join(diffs) if diffs else "nothing"))
-    lines.append(" | ".join(f"{_LABEL[k]} {cmp['counts'][k]}" for k in CHANGES))
+    """Plain-text table of :func:`compare_runs`' result (``only_changes``: see
+    :func:`_shown`)."""
+    lines = [f"{tag.upper()}: {_run_line(cmp[tag])}" for tag in ("a", "b")]
+    lines.append("configs differ in: " + (", ".join(cmp["config_differences"]) or "nothing"))
+    lines.append(_moves(cmp, " | "))
     width = max([len(t["trial_id"]) for t in cmp["trials"]] + [5])
-    head = f"{'trial':<{width}}  {'A':<5} {'B':<5} " + "  ".join(
-        f"{m + ' A -> B':>22}" for m in cmp["metrics"])
-    lines += ["", head]
-    for t in cmp["trials"]:
-        if only_changes and t["change"] in ("both", "neither"):
-            continue
+    lines += ["", f"{'trial':<{width}}  {'A':<5} {'B':<5} " + "  ".join(
+        f"{m + ' A -> B':>22}" for m in cmp["metrics"])]
+    for t in _shown(cmp, only_changes):
         cells = "  ".join(f"{_fmt(t[m]['a']) + ' -> ' + _fmt(t[m]['b']):>22}"
                           for m in cmp["metrics"])
-        mark = {"only_a": "  (lost in B)", "only_b": "  (gained in B)"}.get(t["change"], "")
+        mark = f"  {_MARK[t['change']]}" if t["change"] in _MARK else ""
         lines.append(f"{t['trial_id']:<{width}}  {t['a']:<5} {t['b']:<5} {cells}{mark}")
     return "\n".join(lines)
 
 
 def format_comparison_markdown(cmp: dict, *, only_changes: bool = False) -> str:
     """:func:`format_comparison` as Markdown: the two runs, the counts and a table."""
-    lines = []
-    for tag in ("a", "b"):
-        r = cmp[tag]
-        lines.append(f"- **{tag.upper()}**: `{r['name']}` (`{r['dir']}`), hand `{r['hand_spec']}`, "
-                     f"protocol `{r['protocol']}`, commit `{(r['git_commit'] or 'unknown')[:7]}`:"
-                     f" {r['passed']} of {r['trials']} passed")
-    diffs = cmp["config_differences"]
-    lines.append("- configs differ in: " + (", ".join(f"`{d}`" for d in diffs) if diffs
-                                              else "nothing"))
-    lines.append("- " + "; ".join(f"{_LABEL[k]}: {cmp['counts'][k]}" for k in CHANGES))
+    def q(x):
+        return f"`{x}`"
+    lines = [f"- **{tag.upper()}**: {_run_line(cmp[tag], q)}" for tag in ("a", "b")]
+    lines.append("- configs differ in: " + (", ".join(map(q, cmp["config_differences"]))
+                                            or "nothing"))
+    lines.append("- " + _moves(cmp, "; "))
     lines += ["", "| trial | A | B | " + " | ".join(f"{m} A -> B" for m in cmp["metrics"])
               + " |", "|---|---|---|" + "---|" * len(cmp["metrics"])]
-    for t in cmp["trials"]:
-        if only_changes and t["change"] in ("both", "neither"):
-            continue
-        mark = {"only_a": " (lost in B)", "only_b": " (gained in B)"}.get(t["change"], "")
+    for t in _shown(cmp, only_changes):
+        mark = f" {_MARK[t['change']]}" if t["change"] in _MARK else ""
         lines.append(f"| {t['trial_id']} | {t['a']} | {t['b']}{mark} | " + " | ".join(
             f"{_fmt(t[m]['a'])} -> {_fmt(t[m]['b'])}" for m in cmp["metrics"]) + " |")
     return "\n".join(lines)
