@@ -213,3 +213,28 @@ def test_surface_distance_matches_trimesh_inside_and_outside(obj):
         q = p + abs(d) * u if t < 0 else p + (d + 1e-4) * u
         assert abs(trimesh.proximity.signed_distance(whole, [q])[0]) < 5e-5
     assert inside >= 5
+
+
+@pytest.mark.slow
+def test_opposition_refinement_pulls_an_opposable_thumb_into_opposition(monkeypatch):
+    """On the opposed-thumb variant, #8 Prismatic 2 Finger (its file as tuned on 2026-12-17,
+    before the refinement existed: the pick alone chose pads with a gap of 0.129): the
+    re-solve with the gap in the residual brings it under ``_GAP_OK``, still collision-free,
+    and the pads no further from the surface. A control run without the refinement keeps
+    the larger gap. (About 3 min: two full searches.)"""
+    import dexgrasp.grasping.thumb as th
+    from dexgrasp.hand.spec import HandSpec
+    root = Path(__file__).parents[1]
+    variant = HandKinematics(HandSpec.load(root / "dexgrasp/hand/data/dexlink_opposed_thumb.yaml"))
+    # the library file as it stood before the re-plan (its search starts from its pose too)
+    src = Path(__file__).parent / "data" / "08_prismatic_2_finger_opposed_2026-12-17.yaml"
+    data = yaml.safe_load(src.read_text())
+    gaps = {}
+    for n in (0, th._N_OPPOSE):
+        monkeypatch.setattr(th, "_N_OPPOSE", n)
+        _, fit = synthesize_pad_grasp(data, variant)
+        gaps[n] = fit
+    off, on = gaps[0], gaps[th._N_OPPOSE]
+    assert on.penetration_mm <= 0.5 and on.opposition_gap <= th._GAP_OK
+    assert on.opposition_gap < off.opposition_gap
+    assert max(on.distance_mm) <= max(off.distance_mm) + 0.5

@@ -23,11 +23,12 @@ mapping in file units that validates like any library file and is then judged in
   hand's best pad-to-pad pinches at the object's size (:mod:`dexgrasp.analysis.opposition`;
   the thumb and one finger solved first, then one more finger at a time, the fingers out of
   the grasp open or curled as that pinch has them), from the posture and from seeded random
-  starts; among the collision-free solutions the pick also weighs the opposition gap
-  (:func:`_opposition`), so pads that all push the object the same way lose to pads that
-  squeeze it. The pregrasp opens the contact digits' flexion, more (x1.8, x2.6) and along
-  other approach directions until the approach and the closing sweep clear the object; the
-  squeeze closes past the grasp.
+  starts; the best collision-free solutions whose pads do not squeeze against each other are
+  solved again with the opposition gap (:func:`_opposition`) in the residual, and among the
+  collision-free solutions the pick also weighs the gap, so pads that all push the object the
+  same way lose to pads that squeeze it. The pregrasp opens the contact digits' flexion, more
+  (x1.8, x2.6) and along other approach directions until the approach and the closing sweep
+  clear the object; the squeeze closes past the grasp.
 
 Frames: palm frame for hand quantities, object frame for the object (``hand_pose`` gives the
 palm in the object frame); actuator values in degrees in files, radians inside.
@@ -199,9 +200,17 @@ _FLEXION = {"thumb": THUMB_ACTS[1:],
             **{f: (f"{f}_mcp", f"{f}_pip") for f in ("index", "middle", "ring", "little")}}
 _POS_SCALE_M = 0.05      # the object's position enters the search in units of 5 cm
 _NORMAL_W = 3.0          # residual weight of (1 - cos) of a pad normal, against 2 mm of distance
-#: weight of the opposition gap (_opposition) in the cost that picks among the solutions (not in
-#: the residual: where a hand cannot oppose, pulling towards it only drives links into collision)
-_OPPOSE_W = 3.0
+#: weight of the opposition gap (_opposition), against 2 mm of pad distance, in the cost that
+#: picks among the solutions and in the residual of the opposition refinement: the best
+#: collision-free solutions whose gap exceeds _GAP_OK are solved again with the gap in the
+#: residual, so a hand that can oppose its pads is pulled to where they squeeze against each
+#: other (where it cannot, the pull drives links into collision and the refinement is
+#: dropped). Of the opposed-thumb pad postures planned with the gap in the pick only (weight
+#: 3, until 2026-12-18), the four that passed had gaps of 0-0.11 and six of the nine that
+#: failed had 0.19-0.65 and lost the object at release
+_OPPOSE_W = 10.0
+_GAP_OK = 0.05
+_N_OPPOSE = 4
 
 
 def _opposition(U) -> float:
@@ -343,10 +352,11 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     penalty). Bounded least squares from the hand's best pinches at the object's size (thumb
     and lead finger first, then each further finger alone; module docstring), the posture as
     it is and ``n_starts`` seeded starts; the collision-free solution of least cost (residual
-    plus the weighted opposition gap) wins. The grasp keyframe takes the solution, the
-    pregrasp opens the contact digits' flexion by ``open_deg``, the squeeze closes it by
-    ``squeeze_deg`` past the grasp; fingers out of the grasp that the solution opened or
-    curled are written so in every keyframe. Returns ``(new data, PadFit)``."""
+    plus the weighted opposition gap) wins; the best free ones with a gap above ``_GAP_OK``
+    are first solved again with the gap in the residual. The grasp keyframe takes the
+    solution, the pregrasp opens the contact digits' flexion by ``open_deg``, the squeeze
+    closes it by ``squeeze_deg`` past the grasp; fingers out of the grasp that the solution
+    opened or curled are written so in every keyframe. Returns ``(new data, PadFit)``."""
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
@@ -416,11 +426,16 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                                              else -1.0)))
         return r
 
-    def residual(x, w_pen=0.0, keep=None):
+    def gap_of(tm) -> float:
+        return _opposition([u if u is not None else -n_obj for _, u, n_obj in tm])
+
+    def residual(x, w_pen=0.0, keep=None, w_opp=0.0):
         P, t, tm = terms(x)
         r = rows(tm, keep)
         if w_pen:
             r.append(w_pen * penetration(P, t))
+        if w_opp:
+            r.append(w_opp * gap_of(tm))
         return np.array(r)
 
     def penetration(P, t):
@@ -437,7 +452,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         ds = [round(dist * 1e3, 2) for dist, _, _ in tm]
         ns = [round(float(np.degrees(np.arccos(np.clip(n_obj @ u, -1, 1)))), 1)
               if u is not None else 180.0 for _, u, n_obj in tm]
-        gap = _opposition([u if u is not None else -n_obj for _, u, n_obj in tm])
+        gap = gap_of(tm)
         cost = float(np.sum(np.square(rows(tm)))) + (_OPPOSE_W * gap) ** 2
         return cost, penetration(P, t), x, ds, ns, cur["others"], gap
 
@@ -491,6 +506,13 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
             x = least_squares(residual, c[2], bounds=bounds, diff_step=1e-4, max_nfev=200,
                               args=(_PEN_W,)).x
             cands.append(judge(x))
+    # pads that do not squeeze against each other: pull the best of them towards opposition
+    for c in sorted((c for c in cands if c[1] <= 0 and c[6] > _GAP_OK),
+                    key=lambda c: c[0])[:_N_OPPOSE]:
+        pose_others(c[5])
+        x = least_squares(residual, c[2], bounds=bounds, diff_step=1e-4, max_nfev=200,
+                          args=(_PEN_W, None, _OPPOSE_W)).x
+        cands.append(judge(x))
     free = [c for c in cands if c[1] <= 0]
     cost, pen, x, ds, ns, others, gap = (min(free, key=lambda c: c[0]) if free else
                                          min(cands, key=lambda c: (c[1], c[0])))
