@@ -229,12 +229,11 @@ def test_opposition_refinement_pulls_an_opposable_thumb_into_opposition(monkeypa
     # the library file as it stood before the re-plan (its search starts from its pose too)
     src = Path(__file__).parent / "data" / "08_prismatic_2_finger_opposed_2026-12-17.yaml"
     data = yaml.safe_load(src.read_text())
-    gaps = {}
-    for n in (0, th._N_OPPOSE):
+    fits = []
+    for n in (0, th._N_OPPOSE):   # without the refinement, then as shipped
         monkeypatch.setattr(th, "_N_OPPOSE", n)
-        _, fit = synthesize_pad_grasp(data, variant)
-        gaps[n] = fit
-    off, on = gaps[0], gaps[th._N_OPPOSE]
+        fits.append(synthesize_pad_grasp(data, variant)[1])
+    off, on = fits
     assert on.penetration_mm <= 0.5 and on.opposition_gap <= th._GAP_OK
     assert on.opposition_gap < off.opposition_gap
     assert max(on.distance_mm) <= max(off.distance_mm) + 0.5

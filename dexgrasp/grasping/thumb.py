@@ -500,19 +500,20 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                     keep.append(f)
                     x = add_finger(x, f, tuple(keep))
         cands.append(judge(x))
+    def resolve(c, w_opp=0.0):
+        """Candidate ``c`` (a :func:`judge` tuple) solved again from where it is, with the
+        penetration penalty (and the opposition gap at ``w_opp``) in the residual."""
+        pose_others(c[5])
+        cands.append(judge(least_squares(residual, c[2], bounds=bounds, diff_step=1e-4,
+                                         max_nfev=200, args=(_PEN_W, None, w_opp)).x))
+
     for c in sorted(cands, key=lambda c: c[0])[:2 * _N_REPAIR]:
-        if c[1] > 0:
-            pose_others(c[5])
-            x = least_squares(residual, c[2], bounds=bounds, diff_step=1e-4, max_nfev=200,
-                              args=(_PEN_W,)).x
-            cands.append(judge(x))
+        if c[1] > 0:   # colliding: push it out
+            resolve(c)
     # pads that do not squeeze against each other: pull the best of them towards opposition
     for c in sorted((c for c in cands if c[1] <= 0 and c[6] > _GAP_OK),
                     key=lambda c: c[0])[:_N_OPPOSE]:
-        pose_others(c[5])
-        x = least_squares(residual, c[2], bounds=bounds, diff_step=1e-4, max_nfev=200,
-                          args=(_PEN_W, None, _OPPOSE_W)).x
-        cands.append(judge(x))
+        resolve(c, _OPPOSE_W)
     free = [c for c in cands if c[1] <= 0]
     cost, pen, x, ds, ns, others, gap = (min(free, key=lambda c: c[0]) if free else
                                          min(cands, key=lambda c: (c[1], c[0])))
