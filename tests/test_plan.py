@@ -297,3 +297,49 @@ def test_tune_notes_cut_long_reasons_at_a_word():
     cut = _clip(text, 80)
     assert len(cut) <= 80 and cut.endswith(" ...")
     assert text.startswith(cut[:-4]) and text[len(cut) - 4] in " ,;("   # whole words only
+
+
+def test_contact_relative_squeeze_rebases_only_the_stalled_actuators(tmp_path):
+    """A digit that stalled on the object (measured angle short of its squeeze target by more
+    than 1 deg) gets its grasp target at the stall angle and its squeeze that plus the set
+    overdrive along its closing direction; an actuator that reached its target is untouched."""
+    from types import SimpleNamespace
+
+    from dexgrasp.grasping.check import PostureResult
+    from dexgrasp.grasping.plan import _closing_dirs, _stalled, effective_actuators, last_stage
+    path = LIB / "05_light_tool.yaml"
+    data = yaml.safe_load(path.read_text())
+    kf = data["keyframes"]
+    sq = effective_actuators(kf)[last_stage(kf, "squeeze")]
+    dirs = _closing_dirs(data)
+    assert dirs["index_mcp"] == 1.0 and dirs["thumb_cmc"] == -1.0   # the file's closing signs
+    at = dict(sq) | {"index_mcp": sq["index_mcp"] - 30.0,        # flexion stalled short
+                     "thumb_cmc": sq["thumb_cmc"] + 12.0,        # closes downwards: short
+                     "ring_pip": sq["ring_pip"] - 0.5}           # within 1 deg: reached
+    res = PostureResult("f", 5, "o", "dexgrasp", reasons=["VF1"], squeeze_actuators_deg=at)
+    ev = SimpleNamespace(data=data, results={Candidate(): res})
+    stall = _stalled(ev, Candidate())
+    assert dict(stall) == {"index_mcp": pytest.approx(sq["index_mcp"] - 30.0),
+                           "thumb_cmc": pytest.approx(sq["thumb_cmc"] + 12.0)}
+    out = apply_candidate(data, Candidate(stall_deg=stall, stall_squeeze_deg=10.0))
+    post = load_posture(_write(tmp_path, out, path.name))   # validates: within limits
+    post0 = load_posture(path)
+    gi = [k.stage for k in post.keyframes].index("grasp")
+    si = [k.stage for k in post.keyframes].index("squeeze")
+    lim = actuator_limits_deg()
+    for i, n in enumerate(ACTUATOR_NAMES):
+        g = np.degrees(post.keyframes[gi].actuators[i])
+        s = np.degrees(post.keyframes[si].actuators[i])
+        if n in dict(stall):
+            a = dict(stall)[n]
+            assert g == pytest.approx(a, abs=0.01)
+            assert s == pytest.approx(np.clip(a + 10.0 * dirs[n], *lim[n]), abs=0.01)
+        else:
+            for j in (gi, si):
+                assert post.keyframes[j].actuators[i] == pytest.approx(
+                    post0.keyframes[j].actuators[i], abs=1e-9), (j, n)
+    assert "squeeze 10 deg past where thumb_cmc, index_mcp stalled" in \
+        Candidate(stall_deg=stall, stall_squeeze_deg=10.0).label()
+    # no stall data (a result from before the field, or no rollout): no candidate
+    ev.results = {Candidate(): PostureResult("f", 5, "o", "dexgrasp")}
+    assert _stalled(ev, Candidate()) == ()

@@ -25,6 +25,7 @@ import numpy as np
 import pybullet as p
 
 from dexgrasp.grasping.protocol import Protocol, get_protocol
+from dexgrasp.hand.names import ACTUATOR_NAMES
 
 __all__ = ["PostureResult", "check_posture", "planned_object_in_palm", "OBJECT_HEIGHT_M",
            "MOTOR_MODES"]
@@ -75,6 +76,10 @@ class PostureResult:
     #: of the posture's palm pose the arm stopped [mm], the grasp running from there (None: not
     #: guarded, or the guard never tripped)
     approach_stop_mm: float | None = None
+    #: the measured actuator angles [deg, actuator coordinates] at the end of the squeeze
+    #: (object still fixed): where each motor stalled on the object, or reached its target.
+    #: ``dexgrasp plan tune``'s contact-relative squeeze drives each digit a set angle past this
+    squeeze_actuators_deg: dict[str, float] = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -272,6 +277,9 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             return (res, r) if keep_open else res
         links, _, _ = _contacts(r, body)   # end of the squeeze: what it presses on
         res.squeeze_contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
+        if len(tr.channels.get("a", ())):
+            res.squeeze_actuators_deg = {n: round(float(np.degrees(v)), 3) for n, v in
+                                         zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
         res.hand_self_contact_n = round(_contact_n(r, r.hand.body_id), 4)
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
             r.grasp_snapshot = r.save()

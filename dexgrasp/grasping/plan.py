@@ -23,6 +23,14 @@
 - ``reach_deg`` / ``reach_digits``: the digits of an unmet contact group that do not touch
   the object close further (their flexion actuators, from the grasp keyframe on, within
   limits; a digit already at its limits is not tried);
+- ``stall_deg`` / ``stall_squeeze_deg`` (contact-relative squeeze): where each closing actuator
+  stalled on the object in the file's own rollout (``PostureResult.squeeze_actuators_deg``,
+  measured at the end of the squeeze, object fixed) becomes its grasp target, and the squeeze
+  drives ``stall_squeeze_deg`` (10, then 5) past it. A first guess commands one digit far
+  deeper past contact than another (a ring that meets the object early keeps the file's whole
+  overdrive as tracking error, an index that meets it late little of it), so their squeeze
+  forces differ by up to 10x and the fixture carries the difference; this gives every pressing
+  motor the same tracking error;
 - ``clear``: the approach cleared first by :func:`dexgrasp.grasping.approach.clear_approach`
   (``dexgrasp plan approach --retreat``): digits that would press the object on the way in are
   opened in the pregrasp, a palm inside the object moved back. Tried right after the file
@@ -31,7 +39,8 @@
 Friction, gains, masses and the world are untouched: every candidate is judged by the same
 protocol (default ``dexgrasp``) as the final check. The search is deterministic for a seed: the
 file as it is; the file with its approach cleared, if the approach pressed the object; then
-what its own failure points at: the digits that do not touch closed 8 and
+the contact-relative squeeze (10 and 5 deg past the stall) if any digit stalled on the object;
+then what its own failure points at: the digits that do not touch closed 8 and
 16 deg further, a palm that does not touch moved 2 and 4 mm palmar (towards the object), and,
 when the hand pushed the object with a net force above 2 N at the instant the fixture let go
 (``release_net_force_palm_n``), the palm moved 3 and 6 mm so the object starts where the digits
@@ -92,6 +101,11 @@ class Candidate:
     reach_deg: float = 0.0             # extra flexion of ``reach_digits`` at grasp and squeeze
     reach_digits: tuple[str, ...] = ()
     clear: bool = False                # approach cleared first (``dexgrasp plan approach``)
+    #: contact-relative squeeze: ``(actuator, deg)`` where each closing actuator stalled on the
+    #: object in an earlier rollout (``PostureResult.squeeze_actuators_deg``); the grasp
+    #: keyframe moves there and the squeeze drives ``stall_squeeze_deg`` past it
+    stall_deg: tuple[tuple[str, float], ...] = ()
+    stall_squeeze_deg: float = 0.0
 
     def label(self) -> str:
         s = "file" if self.squeeze_deg is None else f"{self.squeeze_deg:g}"
@@ -100,7 +114,15 @@ class Candidate:
                 f"{', object centred between the tips' if self.centre else ''}"
                 f"{', thumb held at its grasp target' if self.thumb_post else ''}"
                 f"{_reach_label(self)}"
-                f"{', approach cleared' if self.clear else ''}")
+                f"{', approach cleared' if self.clear else ''}"
+                f"{_stall_label(self)}")
+
+
+def _stall_label(c: Candidate) -> str:
+    if not c.stall_deg:
+        return ""
+    acts = ", ".join(n for n, _ in c.stall_deg)
+    return f", squeeze {c.stall_squeeze_deg:g} deg past where {acts} stalled"
 
 
 def _reach_label(c: Candidate) -> str:
@@ -209,7 +231,45 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
         out["keyframes"][si]["actuators_deg"] = sq
     if cand.reach_deg and cand.reach_digits:
         _reach(out, cand)
+    if cand.stall_deg:
+        _rebase_on_stall(out, data, cand)
     return out
+
+
+def _rebase_on_stall(out: dict, data: dict, cand: Candidate) -> None:
+    """The contact-relative squeeze of ``cand`` applied to ``out`` in place: each stalled
+    actuator's grasp target becomes its stall angle and its squeeze target that angle plus
+    ``stall_squeeze_deg`` along its closing direction (within limits), so every digit presses
+    with the same tracking error, whatever depth past contact the file commanded."""
+    from dexgrasp.library.posture import actuator_limits_deg
+    lim = actuator_limits_deg()
+    dirs = _closing_dirs(data)
+    kfs = out["keyframes"]
+    g, sq = kfs[last_stage(kfs, "grasp")]["actuators_deg"], \
+        kfs[last_stage(kfs, "squeeze")]["actuators_deg"]
+    for n, at in cand.stall_deg:
+        at = float(np.clip(at, *lim[n]))
+        g[n] = round(at, 2)
+        sq[n] = round(float(np.clip(at + dirs.get(n, 1.0) * cand.stall_squeeze_deg, *lim[n])),
+                      2)
+
+
+#: an actuator whose measured angle at the end of the squeeze is this far short of its target
+#: [deg] stalled on the object (it is pressing); closer, it reached its target
+_STALL_DEG = 1.0
+
+
+def _stalled(ev, cand) -> tuple[tuple[str, float], ...]:
+    """The closing actuators that stalled short of their squeeze target in ``cand``'s
+    screened rollout, with the angle [deg] each stopped at (``()`` if none or no rollout)."""
+    res = ev.results.get(cand)
+    at = getattr(res, "squeeze_actuators_deg", None)
+    if not at:
+        return ()
+    data = apply_candidate(ev.data, cand)
+    sq = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "squeeze")]
+    return tuple((n, round(float(at[n]), 2)) for n, sign in _closing_dirs(data).items()
+                 if (sq[n] - at[n]) * sign > _STALL_DEG)
 
 
 def _reach(out: dict, cand: Candidate) -> None:
@@ -359,6 +419,10 @@ def _palm_short(ev, cand) -> bool:
     return any(g.unmet(touching) and "palm" in g.links for g in ev.groups)
 
 
+#: the contact-relative squeeze: how far past its stall angle each pressing actuator drives
+#: [deg] (then half of it)
+_STALL_SQUEEZE_DEG = 10.0
+
 _PUSH_MIN_N = 2.0    # a net force at release above this [N] moves the object ...
 _PUSH_STEP_MM = 3.0  # ... by this much along it
 
@@ -450,6 +514,12 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
         done = done or trial(Candidate(clear=True))
     # the file's own failure first: digits that do not touch close further; an object the
     # digits push away (net force at release) is placed where they push it
+    # every stalled digit pressed with the same tracking error (the file's grasp keyframe may
+    # command one digit far deeper past contact than another: unequal squeeze forces)
+    stall = _stalled(ev, best)
+    for deg in (_STALL_SQUEEZE_DEG, _STALL_SQUEEZE_DEG / 2):
+        if stall:
+            done = done or trial(replace(best, stall_deg=stall, stall_squeeze_deg=deg))
     short = _short_digits(ev, best)
     for deg in (8.0, 16.0):
         if short:

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 10, index_mcp: 20, middle_mcp: 20, ring_mcp: 20, little_mcp: 20}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 17.3, thumb_mcp: 5.9, thumb_ip: 2.9, index_mcp: 71.2, index_pip: 20.5, middle_mcp: 71.2, middle_pip: 20.5, ring_mcp: 62.9, ring_pip: 17.2, little_mcp: 54.9, little_pip: 14, thumb_abd: 60.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 42.3, thumb_mcp: 30.9, thumb_ip: 27.9, index_mcp: 96.2, index_pip: 45.5, middle_mcp: 96.2, middle_pip: 45.5, ring_mcp: 87.9, ring_pip: 42.2, little_mcp: 79.9, little_pip: 39.0, thumb_abd: 60.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 1.11, thumb_mcp: 23.97, thumb_ip: 0.0, index_mcp: 45.09, index_pip: 42.57, middle_mcp: 46.48, middle_pip: 41.73, ring_mcp: 46.0, ring_pip: 32.79, little_mcp: 34.78, little_pip: 31.17, thumb_abd: 60.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 6.11, thumb_mcp: 28.97, thumb_ip: 5.0, index_mcp: 50.09, index_pip: 47.57, middle_mcp: 51.48, middle_pip: 46.73, ring_mcp: 51.0, ring_pip: 37.79, little_mcp: 39.78, little_pip: 36.17, thumb_abd: 60.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
@@ -21,8 +21,10 @@ notes: >-
   from the palm; MCPs flexed, PIPs moderately flexed so the pads face the thumb. Kinematic
   search: links within 1 mm of the object at the grasp keyframe: index_distal, little_distal,
   middle_distal, ring_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 3, 6 screened rollouts): squeeze file deg, offset (-0.1, 0.0, 3.0) mm, finger abduction
-  x1, thumb_abd +0 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object
-  (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
-  'middle_distal', 'ring_distal', 'little_distal'] touch the object (none; digits none), need
-  4 link(s) on 4 digit(s); disturbance +x: object prim_cylinder_prismatic flung away; di.
+  seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +0 deg, squeeze 5 deg past where thumb_cmc, thumb_mcp, thumb_ip, index_mcp,
+  index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp, little_pip stalled;
+  full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits none),
+  need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal', 'middle_distal', 'ring_distal',
+  'little_distal'] touch the object (none; digits none), need 4 link(s) on 4 digit(s);
+  disturbance +x: object prim_cylinder_prismatic flung ....

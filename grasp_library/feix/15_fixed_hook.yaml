@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_cmc: 60}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_pip: 85.2, middle_pip: 85.2, ring_pip: 57.8, little_pip: 25.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 12.0, index_pip: 89.02, middle_mcp: 12.0, middle_pip: 89.02, ring_mcp: 12.0, ring_pip: 69.8, little_mcp: 12.0, little_pip: 37.7}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_pip: 82.3, middle_pip: 82.72, ring_pip: 55.69, little_pip: 24.51, index_mcp: 0.65, middle_mcp: 0.46, ring_mcp: 0.01, little_mcp: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 5.65, index_pip: 87.3, middle_mcp: 5.46, middle_pip: 87.72, ring_mcp: 5.01, ring_pip: 60.69, little_mcp: 5.0, little_pip: 29.51}}
 expected_contacts:
   - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
@@ -21,8 +21,10 @@ notes: >-
   bar would hang under gravity: the squeeze only tightens the hook. Kinematic search: links
   within 1 mm of the object at the grasp keyframe: index_distal, index_middle, little_middle,
   middle_distal, middle_middle, ring_middle. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 0, 9 screened rollouts): squeeze 12 deg, offset (0.0, 0.0, 0.0) mm, finger abduction
-  x1, thumb_abd +0 deg; full-protocol result FAIL: VF2: 0 of ['index_middle', 'index_distal',
-  'middle_middle', 'middle_distal', 'ring_middle', 'ring_distal', 'little_middle',
-  'little_distal'] touch the object (none; digits none), need 4 link(s) on 4 digit(s);
-  disturbance +x: object prim_hook_bar flung away; disturbance -x: object prim_hook_bar flung.
+  seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +0 deg, squeeze 5 deg past where index_mcp, index_pip, middle_mcp, middle_pip,
+  ring_mcp, ring_pip, little_mcp, little_pip stalled; full-protocol result FAIL: VF2: 0 of
+  ['index_middle', 'index_distal', 'middle_middle', 'middle_distal', 'ring_middle',
+  'ring_distal', 'little_middle', 'little_distal'] touch the object (none; digits none), need
+  4 link(s) on 4 digit(s); disturbance +x: object prim_hook_bar flung away; disturbance -x:
+  object prim_hook_bar ....

@@ -4,7 +4,7 @@
 feix: {id: 18, name: Extension Type, category: power, opposition: pad, virtual_fingers: "2-4", thumb: abducted}
 object: prim_plate
 hand_pose:            # the palm frame in the object frame
-  position_mm: [23.0, -155.8, -18.8]
+  position_mm: [23.0, -156.7, -21.7]
   rpy_deg: [-45.0, -90.0, -45.0]
 approach:
   offset_mm: [0, 0, -40]
@@ -24,8 +24,5 @@ notes: >-
   keyframe: index_distal, middle_distal, ring_distal, thumb_distal. Approach cleared by
   `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -26.1 mm before, +2.5 mm
   after): opened the pregrasp index x0.16, middle x0.16, ring x0.16. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze file deg, offset (-2.7, 0.0,
-  1.2) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: VF2: 2 of
-  ['index_middle', 'index_distal', 'middle_middle', 'middle_distal', 'ring_middle',
-  'ring_distal'] touch the object (middle_distal, ring_distal; digits middle, ring), need 3
-  link(s) on 3 digit(s).
+  tune` (protocol dexgrasp, seed 0, 4 screened rollouts): squeeze file deg, offset (-2.9,
+  -0.0, -0.9) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS.

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 36.0, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_ip: 15.3, index_mcp: 9.7, index_pip: 73, thumb_abd: 36.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 0.0, thumb_ip: 15.3, index_mcp: 29.7, index_pip: 89.02}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_ip: 15.3, index_mcp: 7.97, index_pip: 72.36, thumb_abd: 36.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 0.0, thumb_ip: 15.3, index_mcp: 17.97, index_pip: 82.36}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -20,9 +20,9 @@ notes: >-
   Tip pinch: a 6 mm bead between the thumb tip and the tip of the strongly curled index
   finger; other fingers curled away. Kinematic search: links within 1 mm of the object at the
   grasp keyframe: index_distal, thumb_distal. Tuned by `dexgrasp plan tune` (protocol
-  dexgrasp, seed 1, 9 screened rollouts): squeeze 20 deg, offset (0.0, 0.0, 0.0) mm, finger
-  abduction x1, thumb_abd -12 deg, thumb held at its grasp target; full-protocol result FAIL:
-  VF1: 0 of ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1
-  digit(s); VF2: 0 of ['index_distal'] touch the object (none; digits none), need 1 link(s) on
-  1 digit(s); disturbance +x: object prim_bead_6 flung away; disturbance -x: object
-  prim_bead_6 flung away; disturbance +y: .
+  dexgrasp, seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger
+  abduction x1, thumb_abd +0 deg, squeeze 10 deg past where index_mcp, index_pip stalled;
+  full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits none),
+  need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal'] touch the object (none; digits
+  none), need 1 link(s) on 1 digit(s); disturbance +x: object prim_bead_6 flung away;
+  disturbance -x: object prim_bead_6 flung away; disturbance ....

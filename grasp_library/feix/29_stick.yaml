@@ -11,16 +11,21 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.44, index_abd: -0.0, index_mcp: 25.69, index_pip: 40.99, middle_abd: -0.0, middle_mcp: 38.4, middle_pip: 29.67, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 1.8, index_mcp: 30.4, index_pip: 48.5, middle_mcp: 110.0, middle_pip: 85.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 26.8, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 55.4, index_pip: 73.5, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.04, index_mcp: 8.56, index_pip: 64.1, middle_mcp: 110.0, middle_pip: 85.0, thumb_mcp: 2.34, thumb_ip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 10.04, thumb_mcp: 12.34, thumb_ip: 10.0, index_mcp: 18.56, index_pip: 74.1, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
 notes: >-
   Stick: a 12 mm stick pressed by the thumb pad against the radial side of the curled index
   (as in the lateral pinch), the stick running across the hand. Kinematic search: links within
-  1 mm of the object at the grasp keyframe: index_middle, thumb_distal. Tuned by `dexgrasp
-  plan tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze 25 deg, offset (0.0,
-  0.0, 0.0) mm, finger abduction x0, thumb_abd +0 deg; full-protocol result PASS. Approach
-  cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.4 mm before,
-  +2.5 mm after): opened the pregrasp thumb x0.26, index x0.92, middle x0.35.
+  1 mm of the object at the grasp keyframe: index_middle, thumb_distal. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +0.4 mm before, +2.5 mm
+  after): opened the pregrasp thumb x0.26, index x0.92, middle x0.35. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc,
+  thumb_mcp, thumb_ip, index_mcp, index_pip stalled; full-protocol result FAIL: VF1: 0 of
+  ['thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object (none; digits none),
+  need 1 link(s) on 1 digit(s); VF2: 0 of ['index_proximal', 'index_middle', 'index_distal']
+  touch the object (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: object
+  prim_stick ....
