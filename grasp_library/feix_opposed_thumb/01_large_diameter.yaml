@@ -12,8 +12,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -60.0, thumb_cmc: 86.37, thumb_mcp: 20.36, thumb_ip: 80.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 69.6, index_pip: 38.9, middle_mcp: 69.6, middle_pip: 38.9, ring_mcp: 52.2, ring_pip: 39.8, little_mcp: 53.5, little_pip: 54.6, thumb_abd: -60.0, thumb_cmc: 66.12, thumb_mcp: 63.46, thumb_ip: 80.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 73.6, index_pip: 42.9, middle_mcp: 73.6, middle_pip: 42.9, ring_mcp: 56.2, ring_pip: 43.8, little_mcp: 57.5, little_pip: 58.6, thumb_abd: -60.0, thumb_cmc: 59.37, thumb_mcp: 65.81, thumb_ip: 80.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 67.0, index_pip: 39.56, middle_mcp: 67.0, middle_pip: 39.55, ring_mcp: 49.72, ring_pip: 40.59, little_mcp: 11.47, little_pip: 57.54, thumb_abd: -60.0, thumb_cmc: 80.35, thumb_mcp: 63.46, thumb_ip: 80.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 72.0, index_pip: 44.56, middle_mcp: 72.0, middle_pip: 44.55, ring_mcp: 54.72, ring_pip: 45.59, little_mcp: 16.47, little_pip: 62.54, thumb_abd: -60.0, thumb_cmc: 75.35, thumb_mcp: 65.81, thumb_ip: 80.0}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -26,10 +26,7 @@ notes: >-
   hand so its pad lands where the built-in thumb put it: worst keyframe pad error 69.9 mm, pad
   normal 92.2 deg, thumb penetration 0 mm; the fingers, palm pose and object kept). Tuned by
   `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 10 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, little closed +16 deg
-  further; full-protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
-  'thumb_distal'] touch the object (thumb_metacarpal; digits thumb), need 2 link(s) on 1
-  digit(s). `dexgrasp library check --spec` (protocol dexgrasp): FAIL: VF1: 1 of ['palm',
-  'thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object (thumb_metacarpal;
-  digits thumb), need 2 link(s) on 1 digit(s).
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 3 screened rollouts): squeeze file deg,
+  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
+  thumb_cmc, index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp,
+  little_pip stalled; full-protocol result PASS.
