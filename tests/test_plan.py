@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -343,3 +344,38 @@ def test_contact_relative_squeeze_rebases_only_the_stalled_actuators(tmp_path):
     # no stall data (a result from before the field, or no rollout): no candidate
     ev.results = {Candidate(): PostureResult("f", 5, "o", "dexgrasp")}
     assert _stalled(ev, Candidate()) == ()
+
+
+@pytest.mark.slow
+def test_contact_relative_squeeze_evens_the_squeeze_forces(tmp_path):
+    """#18 Extension Type as it stood on 2026-12-17 (tests/data): its ring meets the plate
+    early and presses it with ~29 N while index and middle press ~2.4 N, and the fixture
+    carries a net ~34 N. Squeezing 10 deg past where each digit stalled (the candidate built
+    from the file's own rollout, as ``plan tune`` builds it) brings the net force at release
+    under half and the strongest digit's squeeze force under a quarter of what it was. (About
+    4 min: two checks.)"""
+    from types import SimpleNamespace
+
+    from dexgrasp.grasping.check import check_posture
+    from dexgrasp.grasping.plan import _stalled
+    src = Path(__file__).parent / "data" / "18_extension_type_2026-12-17.yaml"
+    data = yaml.safe_load(src.read_text())
+    path = _write(tmp_path, data, "18_extension_type.yaml")
+    before = check_posture(load_posture(path), "dexgrasp")
+    stall = _stalled(SimpleNamespace(data=data, results={Candidate(): before}), Candidate())
+    assert {n for n, _ in stall} >= {"index_mcp", "middle_mcp", "ring_pip"}
+    out = apply_candidate(data, Candidate(stall_deg=stall, stall_squeeze_deg=10.0))
+    after = check_posture(load_posture(_write(tmp_path, out, "18_extension_type.yaml")),
+                          "dexgrasp")
+
+    def digit_forces(res):
+        f = {}
+        for ln, v in res.squeeze_contact_links.items():
+            if ln.split("_")[0] in ("index", "middle", "ring"):
+                f[ln.split("_")[0]] = f.get(ln.split("_")[0], 0.0) + v
+        return f
+
+    fb, fa = digit_forces(before), digit_forces(after)
+    assert max(fb.values()) > 8 * min(fb.values())          # the imbalance it starts from
+    assert max(fa.values()) < 0.25 * max(fb.values())
+    assert after.release_net_force_n < 0.5 * before.release_net_force_n
