@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 43.87, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 114.45, index_pip: 84.48, middle_mcp: 76.96, middle_pip: 80.64, ring_mcp: 69.92, ring_pip: 89.02, little_mcp: 26.56, little_pip: 63.18}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 31.87, thumb_mcp: 12.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 88.96, middle_pip: 89.02, ring_mcp: 81.92, ring_pip: 89.02, little_mcp: 38.56, little_pip: 75.18}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 42.55, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 105.16, index_pip: 78.77, middle_mcp: 71.35, middle_pip: 80.72, ring_mcp: 35.05, ring_pip: 75.69, little_mcp: 11.64, little_pip: 61.25}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 37.55, thumb_mcp: 12.0, thumb_ip: 80.0, index_mcp: 110.16, index_pip: 83.77, middle_mcp: 76.35, middle_pip: 85.72, ring_mcp: 40.05, ring_pip: 80.69, little_mcp: 16.64, little_pip: 66.25}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,10 +21,11 @@ notes: >-
   by `dexgrasp plan adapt`: palm moved -6.5 mm along its normal, backed off 4 mm to clear the
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.24, 'index': 1.28, 'middle':
   1.2, 'ring': 1.8, 'little': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze 12
-  deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 3, 3 screened
-  rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0
-  deg, ring closed +16 deg further; full-protocol result PASS. Approach cleared by `dexgrasp
-  plan approach` (margin 2.5 mm, palm 0.5 mm; closest -0.3 mm before, +0.5 mm after): moved
-  the grasp pose 0.8 mm back along the approach. Approach cleared by `dexgrasp plan approach`
-  (margin 1.6 mm, palm 0.5 mm; closest +0.2 mm before, +0.5 mm after): moved the grasp pose
-  0.3 mm back along the approach.
+  deg past contact. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm;
+  closest -0.3 mm before, +0.5 mm after): moved the grasp pose 0.8 mm back along the approach.
+  Approach cleared by `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest +0.2 mm
+  before, +0.5 mm after): moved the grasp pose 0.3 mm back along the approach. Tuned by
+  `dexgrasp plan tune` (protocol dexgrasp, seed 0, 3 screened rollouts): squeeze file deg,
+  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
+  thumb_cmc, index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp,
+  little_pip stalled; full-protocol result PASS.

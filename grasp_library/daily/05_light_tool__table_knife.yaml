@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 8.66}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 46.94, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 83.83, index_pip: 78.32, middle_mcp: 65.78, middle_pip: 74.76, ring_mcp: 31.06, ring_pip: 56.96, little_mcp: 17.3, little_pip: 39.31}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 21.94, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 108.83, index_pip: 89.02, middle_mcp: 90.78, middle_pip: 89.02, ring_mcp: 56.06, ring_pip: 81.96, little_mcp: 42.3, little_pip: 64.31}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 29.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 70.12, index_pip: 78.32, middle_mcp: 54.54, middle_pip: 74.76, ring_mcp: 28.57, ring_pip: 56.96, little_mcp: 13.83, little_pip: 62.98}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 19.48, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 80.12, index_pip: 89.02, middle_mcp: 64.54, middle_pip: 89.02, ring_mcp: 38.57, ring_pip: 81.96, little_mcp: 23.83, little_pip: 72.98}}
 expected_contacts:
   - {vf: 1, links: [palm], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -22,12 +22,12 @@ notes: >-
   `dexgrasp plan adapt`: palm moved -2.5 mm along its normal, backed off 2 mm to clear the
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.76, 'index': 0.88, 'middle':
   0.84, 'ring': 0.64, 'little': 0.48} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6 screened
-  rollouts): squeeze 25 deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg;
-  full-protocol result FAIL: VF1: 0 of ['palm'] touch the object (none; digits none), need 1
-  link(s) on 1 digit(s); VF2: 5 of ['index_proximal', 'index_middle', 'index_distal',
-  'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle',
-  'ring_distal', 'little_proximal', 'little_middle', 'little_distal']. Approach cleared by
-  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -0.1 mm before, +0.5 mm
-  after): opened the pregrasp little x0.87; moved the grasp pose 0.6 mm back along the
-  approach.
+  12 deg past contact. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
+  mm; closest -0.1 mm before, +0.5 mm after): opened the pregrasp little x0.87; moved the
+  grasp pose 0.6 mm back along the approach. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
+  seed 0, 3 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc, index_mcp, middle_mcp, ring_mcp,
+  little_mcp, little_pip stalled; full-protocol result FAIL: VF1: 0 of ['palm'] touch the
+  object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 3 of ['index_proximal',
+  'index_middle', 'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal',
+  'ring_proximal', 'ring_middle', 'ring_distal', 'little_proximal', 'little_middle' ....
