@@ -512,14 +512,14 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     cap = ev.proto.max_approach_contact_n
     if first is not None and cap is not None and (first.approach_contact_n or 0.0) > cap:
         done = done or trial(Candidate(clear=True))
-    # the file's own failure first: digits that do not touch close further; an object the
-    # digits push away (net force at release) is placed where they push it
     # every stalled digit pressed with the same tracking error (the file's grasp keyframe may
     # command one digit far deeper past contact than another: unequal squeeze forces)
     stall = _stalled(ev, best)
     for deg in (_STALL_SQUEEZE_DEG, _STALL_SQUEEZE_DEG / 2):
         if stall:
             done = done or trial(replace(best, stall_deg=stall, stall_squeeze_deg=deg))
+    # the file's own failure: digits that do not touch close further; an object the
+    # digits push away (net force at release) is placed where they push it
     short = _short_digits(ev, best)
     for deg in (8.0, 16.0):
         if short:
