@@ -58,10 +58,12 @@ def library_check(files, protocol, render, motors, spec, as_json):
         failed += not res.passed
         if not as_json:
             fmt = (lambda v, u: "-" if v is None else f"{v:.1f} {u}")  # noqa: E731
+            margin = res.contact_margin_n
             click.echo(f"{'PASS' if res.passed else 'FAIL'}  {f}  drift {fmt(res.drift_mm, 'mm')}"
                        f"  rot {fmt(res.rotation_deg, 'deg')}  pen "
                        f"{fmt(res.penetration_mm, 'mm')}  eps "
-                       f"{'-' if res.epsilon is None else f'{res.epsilon:.4f}'}")
+                       f"{'-' if res.epsilon is None else f'{res.epsilon:.4f}'}  weakest "
+                       f"contact {'-' if margin is None else f'{margin:.3g} N'}")
             for why in res.reasons:
                 click.echo(f"      {why}")
     if as_json:

@@ -61,6 +61,33 @@ def test_an_open_hand_fails_the_grasp_check(base):
     assert any(r.startswith(("VF", "settle", "disturbance")) for r in res.reasons), res.reasons
 
 
+def test_screening_still_pushes_a_grasp_that_only_misses_a_contact(base):
+    """The fail-fast screen of ``dexgrasp plan`` skips the disturbances once a grasp has
+    failed, except when its only failure is an expected contact and the hand still touches
+    the object: then the pushes run (to the first that fails), so a search can tell a grasp
+    that holds from one that loses the object. #1 holds its cylinder; an extra contact group
+    that cannot be met (two links of a one-link list) makes the contacts its only failure.
+    An open hand, which touches nothing, is still cut short."""
+    from dexgrasp.grasping.check import CONTACT_FORCE_N
+    from dexgrasp.library.posture import ContactGroup
+    screen = dataclasses.replace(get_protocol("dexgrasp"), fail_fast=True,
+                                 directions=("-y", "+z"))
+    unmeetable = ContactGroup(vf=9, links=("palm",), min=2)
+    missing = dataclasses.replace(base, expected_contacts=base.expected_contacts + (unmeetable,))
+    res = check_posture(missing, screen)
+    assert not res.passed
+    assert [r for r in res.reasons if not r.startswith("disturbance")] == [
+        unmeetable.unmet(set(res.contact_links))], res.reasons
+    assert any(f > CONTACT_FORCE_N for f in res.contact_links.values())
+    assert set(res.per_direction) == {"-y", "+z"}
+    assert res.contact_margin_n == 0.0   # the unmeetable group hangs on a link that is absent
+    assert all(d["held"] for d in res.per_direction.values()), res.per_direction
+    opened = dataclasses.replace(base, keyframes=tuple(
+        dataclasses.replace(k, actuators=np.zeros(16)) for k in base.keyframes))
+    res = check_posture(opened, screen)
+    assert not res.passed and res.per_direction == {}, (res.reasons, res.per_direction)
+
+
 def test_a_hand_pose_inside_the_object_is_caught(base):
     T = base.hand_pose_T_object_palm.copy()
     # drive the palm 30 mm into the object along the palm normal (+x palm)
@@ -144,6 +171,12 @@ def test_the_palmar_pinch_passes_as_the_positive_control(pinch_result):
     assert pinch_result.passed, pinch_result.reasons
     assert pinch_result.motors == "on"
     assert pinch_result.contact_links.get("index_distal", 0.0) > 0.0
+    # the weakest expected contact: the lower of its thumb and index pads, above the threshold
+    from dexgrasp.grasping.check import CONTACT_FORCE_N
+    links = pinch_result.contact_links
+    assert pinch_result.contact_margin_n == pytest.approx(
+        min(links["thumb_distal"], links["index_distal"]), abs=1e-4)
+    assert pinch_result.contact_margin_n > CONTACT_FORCE_N
 
 
 def test_an_approach_that_shoves_the_object_fails_the_default_protocol(pinch, pinch_result):

@@ -405,6 +405,25 @@ def test_failure_modes_sort_misses_by_the_first_check_they_fail():
     assert out["wrong contacts"] == "1: e" and "a" not in " ".join(out.values())
 
 
+
+def test_the_summary_lists_passes_by_their_weakest_contact_thinnest_first():
+    """``pass_contact_margin_n``: the passes (not the failures, not trials without the
+    metric) with their ``contact_margin_n``, thinnest first."""
+    from dexgrasp.experiments.kinds.grasp_set import summarize
+
+    def rec(tid, passed, margin):
+        m = {"category": "power", "feix_type": tid, "object": "o", "epsilon": 0.1}
+        if margin is not None:
+            m["contact_margin_n"] = margin
+        return {"trial_id": tid, "status": "ok", "passed": passed,
+                "reason": None if passed else "VF2: none", "metrics": m}
+
+    out = summarize({"params": {"protocol": "dexgrasp"}},
+                    [rec("01", True, 2.5), rec("02", True, 0.014), rec("03", False, 0.0),
+                     rec("04", True, None), rec("05", True, 0.3)])
+    assert list(out["pass_contact_margin_n"].items()) == [("02", 0.014), ("05", 0.3),
+                                                          ("01", 2.5)]
+
 def test_validate_searches_a_folder_with_its_subfolders(capsys, tmp_path):
     """`dexgrasp library validate grasp_library` checks every posture under it (feix, daily,
     feix_opposed_thumb), not only files at the top level (which has none)."""

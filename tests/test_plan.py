@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from dexgrasp.grasping.adapt import adapt_posture, daily_assignments, support, write_adapted
 from dexgrasp.grasping.plan import Candidate, apply_candidate, dump_posture_text, score
@@ -112,6 +114,35 @@ def test_contact_group_needs_links_and_digits():
     why = g.unmet({"index_distal", "index_middle"})        # two links, one digit
     assert why.startswith("VF2:") and "on 2 digit(s)" in why
 
+
+
+_LINKS = ("index_distal", "index_middle", "middle_distal", "ring_proximal", "palm",
+          "thumb_distal")
+
+
+@settings(max_examples=300, deadline=None)
+@given(forces=st.dictionaries(st.sampled_from(_LINKS),
+                              st.floats(0.0, 5.0) | st.sampled_from([0.0, 1e-3, 2e-3])),
+       links=st.lists(st.sampled_from(_LINKS), min_size=1, max_size=6, unique=True),
+       need=st.integers(1, 4), digits=st.integers(0, 4),
+       threshold=st.sampled_from([1e-3, 0.05, 1.0]))
+def test_contact_margin_exceeds_the_threshold_exactly_when_the_group_is_met(
+        forces, links, need, digits, threshold):
+    """``ContactGroup.margin_n`` (the weakest contact a group depends on, reported as a
+    check's ``contact_margin_n``) agrees with the contact rule at any threshold: the group is
+    met by the links pressing above it exactly when the margin is above it."""
+    g = ContactGroup(2, tuple(links), need, digits)
+    touching = {ln for ln, f in forces.items() if f > threshold}
+    assert (g.unmet(touching) is None) == (g.margin_n(forces) > threshold)
+
+
+def test_contact_margin_is_the_weakest_needed_link():
+    g = ContactGroup(2, ("index_distal", "index_middle", "middle_distal"), 2, 2)
+    # two digits needed: the middle's 0.02 N is what the group hangs on, not the index's 3 N
+    assert g.margin_n({"index_distal": 3.0, "index_middle": 1.0,
+                       "middle_distal": 0.02}) == pytest.approx(0.02)
+    assert g.margin_n({"index_distal": 3.0, "index_middle": 1.0}) == 0.0   # one digit only
+    assert ContactGroup(1, ("palm",), 1).margin_n({"palm": 0.4}) == pytest.approx(0.4)
 
 # ---- adaptation to other objects ---------------------------------------------------------------
 def test_support_function_of_a_sphere_is_its_radius():

@@ -80,6 +80,10 @@ class PostureResult:
     #: (object still fixed): where each motor stalled on the object, or reached its target.
     #: ``dexgrasp plan tune``'s contact-relative squeeze drives each digit a set angle past this
     squeeze_actuators_deg: dict[str, float] = field(default_factory=dict)
+    #: the weakest contact the posture's expected contacts depend on, once the grasp settled
+    #: [N] (the lowest :meth:`ContactGroup.margin_n` over its groups): the contact rule passes
+    #: above ``CONTACT_FORCE_N``, so a margin near it is a pass by a thread (None: no groups)
+    contact_margin_n: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -294,6 +298,9 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         res.max_current_a = float(np.abs(tr["current_a"]).max())
         links, pts, nrm = _contacts(r, body)
         res.contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
+        if posture.expected_contacts:
+            res.contact_margin_n = round(min(vf.margin_n(links)
+                                             for vf in posture.expected_contacts), 4)
         res.epsilon, res.gws_volume = _quality(pts, nrm, cfg.friction, _object_com(r, body))
         res.penetration_mm, res.self_collisions = _penetration_mm(r, posture.object, body)
         if res.penetration_mm > proto.max_penetration_mm:
@@ -302,14 +309,19 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         if proto.check_self_collision and res.self_collisions:
             res.reasons.append("self-collision: " + ", ".join(f"{a}-{b}" for a, b, _ in
                                                                res.self_collisions))
+        failed_before_contacts = bool(res.reasons)
         if proto.check_contacts:
             touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
             for vf in posture.expected_contacts:
                 why = vf.unmet(touching)
                 if why:
                     res.reasons.append(why)
-        if proto.fail_fast and res.reasons:
-            pass  # screening (dexgrasp plan): the grasp already failed; skip the disturbances
+        held = any(f > CONTACT_FORCE_N for f in links.values())
+        if proto.fail_fast and (failed_before_contacts or (res.reasons and not held)):
+            # screening (dexgrasp plan): the grasp already failed; skip the disturbances. A
+            # grasp that touches the object but misses an expected contact still runs them
+            # (to the first it fails), so a search can tell a hold from a loss
+            pass
         elif proto.lift_m > 0:
             _lift(r, body, squeeze, proto, res, powered=hold_power)
         else:

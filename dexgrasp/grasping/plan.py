@@ -49,10 +49,13 @@ post; finger abduction x0.5 and x0; thumb_abd +-12 deg; squeeze 40 deg; a greedy
 palm offset (+-4 mm along palmar, distal, radial; a second step where one helps); then seeded
 random perturbations of the best so far; each step keeps the best candidate so far and the
 search stops at the first pass or when ``budget`` rollouts are spent. Candidates are screened
-with the protocol's ``fail_fast`` variant (the rollout stops at the first failed check); the
-winner is re-checked with the full protocol, and that result is what :class:`TuneResult`
-reports and the written file's notes cite. A file is written only when its best candidate
-scores above the file as it was.
+with the protocol's ``fail_fast`` variant (the rollout stops at the first failed check, except
+that a grasp which misses only an expected contact while the hand still touches the object runs
+the disturbances up to the first it fails: otherwise a candidate that holds the object better
+but still misses a contact would score no higher than the one before it); the winner is
+re-checked with the full protocol, and that result is what :class:`TuneResult` reports and the
+written file's notes cite. A file is written only when its best candidate scores above the file
+as it was.
 
 Scores (:func:`score`): a pass scores 1000 minus the worst drift [mm] and rotation [deg];
 otherwise each held disturbance direction scores 100; each contact group scores up to 30 for

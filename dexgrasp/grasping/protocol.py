@@ -82,7 +82,10 @@ class Protocol:
     #                                    soon as the hand-object force exceeds this [N], as a
     #                                    real arm on its wrist force sensor does; None: the
     #                                    virtual arm follows the planned approach regardless
-    fail_fast: bool = False            # stop at the first failure (screening in dexgrasp plan)
+    fail_fast: bool = False            # stop at the first failure (screening in dexgrasp
+    #                                    plan); a grasp that only misses an expected
+    #                                    contact, with the object still touched, runs
+    #                                    the disturbances to the first it fails
 
     def __post_init__(self):
         if self.release not in RELEASES:

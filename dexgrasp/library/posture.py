@@ -92,6 +92,23 @@ class ContactGroup:
                     f"need {self.min} link(s) on {self.min_digits} digit(s)")
         return None
 
+    def margin_n(self, forces) -> float:
+        """How hard the weakest contact this group depends on presses [N], from ``forces``
+        (link name -> normal force): the ``min``-th largest force among its links or the
+        ``min_digits``-th largest of its digits' strongest links, whichever is lower (0 when
+        too few touch at all). The group is met (:meth:`unmet`, on the links pressing above a
+        threshold) exactly when this margin exceeds that threshold: a pass whose margin sits
+        just above it holds by a thread."""
+        f = sorted((float(forces.get(ln, 0.0)) for ln in self.links), reverse=True)
+        digit: dict[str, float] = {}
+        for ln in self.links:
+            digit[digit_of(ln)] = max(digit.get(digit_of(ln), 0.0), float(forces.get(ln, 0.0)))
+        g = sorted(digit.values(), reverse=True)
+
+        def kth(v, k):
+            return float("inf") if k <= 0 else (v[k - 1] if len(v) >= k else 0.0)
+        return min(kth(f, self.min), kth(g, self.min_digits))
+
 
 def digit_of(link: str) -> str:
     """The digit a link belongs to: ``thumb``, ``index``, ..., or ``palm``."""

@@ -12,8 +12,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 13.82, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 0.0, index_mcp: 83.33, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.0, ring_mcp: 35.36, ring_pip: 7.43, little_abd: -0.0, little_mcp: 60.72, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 38.82, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 0.0, index_mcp: 108.33, index_pip: 8.4, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 5.27, ring_abd: -0.0, ring_mcp: 60.36, ring_pip: 32.43, little_abd: -0.0, little_mcp: 85.72, little_pip: 6.97}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 50.82, thumb_mcp: 12.0, thumb_ip: 12.0, index_abd: 0.0, index_mcp: 120.0, index_pip: 20.4, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 17.27, ring_abd: -0.0, ring_mcp: 72.36, ring_pip: 44.43, little_abd: -0.0, little_mcp: 97.72, little_pip: 18.97}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 34.6, thumb_mcp: 6.1, thumb_ip: 0.1, index_abd: 0.0, index_mcp: 91.05, index_pip: 17.52, middle_abd: 0.0, middle_mcp: 96.59, middle_pip: 14.3, ring_abd: -0.0, ring_mcp: 49.88, ring_pip: 42.72, little_abd: -0.0, little_mcp: 71.8, little_pip: 15.98}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 48.0, thumb_cmc: 39.6, thumb_mcp: 11.1, thumb_ip: 5.1, index_abd: 0.0, index_mcp: 96.05, index_pip: 22.52, middle_abd: 0.0, middle_mcp: 101.59, middle_pip: 19.3, ring_abd: -0.0, ring_mcp: 54.88, ring_pip: 47.72, little_abd: -0.0, little_mcp: 76.8, little_pip: 20.98}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
   - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -24,9 +24,10 @@ notes: >-
   'middle': 1.1, 'ring': 37.1, 'little': 2.1} deg off the direction to it, worst penetration 0
   mm, opposition gap 0, the other fingers open; pregrasp opened 25 deg, approach offset [-40,
   0, 0] mm (least sweep clearance 1.1 mm), squeeze 12 deg past the grasp. Tuned by `dexgrasp
-  plan tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml,
-  16 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x0,
-  thumb_abd -12 deg; full-protocol result FAIL: VF2: 3 of ['index_middle', 'index_distal',
-  'middle_middle', 'middle_distal', 'ring_middle', 'ring_distal', 'little_middle',
-  'little_distal'] touch the object (index_distal, middle_distal, little_distal; digits index,
-  little, middle), need 4 link(s) on 4 digit(s); disturbance -x: drift 21.2 mm, rot 4.
+  plan tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 8
+  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
+  thumb_abd +0 deg, squeeze 5 deg past where thumb_cmc, thumb_mcp, thumb_ip, index_mcp,
+  index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp, little_pip stalled;
+  full-protocol result FAIL: VF2: 2 of ['index_middle', 'index_distal', 'middle_middle',
+  'middle_distal', 'ring_middle', 'ring_distal', 'little_middle', 'little_distal'] touch the
+  object (index_distal, middle_distal; digits index, middle), need 4 link(s) on 4 digit(s).

@@ -64,7 +64,8 @@ def _perturbed(posture, trial, seed, noise_mm):
 
 #: metrics shown in the report's per-trial table, in this order (the rest follow in the JSON)
 _TABLE_FIRST = ("feix_type", "object", "drift_mm", "rotation_deg", "penetration_mm", "epsilon",
-                "release_net_force_n", "approach_contact_n", "max_current_a")
+                "contact_margin_n", "release_net_force_n", "approach_contact_n",
+                "max_current_a")
 
 
 #: the picture shows the grasp before release when the object ended this far from where the
@@ -199,6 +200,12 @@ def summarize(config, records):
             # carries it): a free object would be knocked away (see the dexgraspbench preset)
             "approach_contact": {r["trial_id"]: r["metrics"]["approach_contact_n"] for r in ok
                                  if (r["metrics"].get("approach_contact_n") or 0.0) > 1.0},
+            # passes by their weakest expected contact [N], thinnest first: the contact rule
+            # needs more than CONTACT_FORCE_N (1 mN), so the first few hold by a thread
+            "pass_contact_margin_n": dict(sorted(
+                ((r["trial_id"], r["metrics"]["contact_margin_n"]) for r in ok
+                 if r["passed"] and r["metrics"].get("contact_margin_n") is not None),
+                key=lambda kv: kv[1])),
             "median_epsilon": float(np.median([r["metrics"]["epsilon"] for r in ok
                                                if r["metrics"].get("epsilon") is not None]))
             if ok else None}
