@@ -316,8 +316,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
                 why = vf.unmet(touching)
                 if why:
                     res.reasons.append(why)
-        held = any(f > CONTACT_FORCE_N for f in links.values())
-        if proto.fail_fast and (failed_before_contacts or (res.reasons and not held)):
+        touched = any(f > CONTACT_FORCE_N for f in links.values())
+        if proto.fail_fast and (failed_before_contacts or (res.reasons and not touched)):
             # screening (dexgrasp plan): the grasp already failed; skip the disturbances. A
             # grasp that touches the object but misses an expected contact still runs them
             # (to the first it fails), so a search can tell a hold from a loss

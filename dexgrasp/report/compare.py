@@ -11,7 +11,9 @@ after an edit, where ``dexgrasp compare --fail-on-regression`` exits 1 if a tria
 in A fails in B.
 
 Metrics are read from each record's ``metrics`` mapping in the units the experiment reports
-them (for ``grasp_set``: ``drift_mm`` [mm], ``rotation_deg`` [deg], ``epsilon`` [-]).
+them (for ``grasp_set``: ``drift_mm`` [mm], ``rotation_deg`` [deg], ``epsilon`` [-],
+``contact_margin_n`` [N], the weakest expected contact; runs made before it existed show
+``-``).
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ __all__ = ["compare_runs", "format_comparison", "format_comparison_markdown", "c
            "METRICS", "CHANGES"]
 
 #: metrics compared by default (``grasp_set`` records; other kinds name theirs)
-METRICS = ("drift_mm", "rotation_deg", "epsilon")
+METRICS = ("drift_mm", "rotation_deg", "epsilon", "contact_margin_n")
 #: how a trial moved from run A to run B
 CHANGES = ("both", "only_a", "only_b", "neither", "missing")
 _LABEL = {"both": "pass in both", "only_a": "only in A", "only_b": "only in B",

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 45.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 45.0, thumb_cmc: 26.02, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 110.44, middle_pip: 89.02, ring_mcp: 50.99, ring_pip: 89.02, little_mcp: 25.82, little_pip: 60.37}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 14.02, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 62.99, ring_pip: 89.02, little_mcp: 37.82, little_pip: 72.37, thumb_abd: 45.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 45.0, thumb_cmc: 33.88, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 107.03, middle_pip: 81.44, ring_mcp: 32.61, ring_pip: 89.02, little_mcp: 21.02, little_pip: 60.37}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 28.88, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 112.03, middle_pip: 86.44, ring_mcp: 37.61, ring_pip: 89.02, little_mcp: 26.02, little_pip: 72.37, thumb_abd: 45.0}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,9 +21,10 @@ notes: >-
   `dexgrasp plan adapt`: palm moved -10.5 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 1.72, 'index': 1.8, 'middle': 1.8, 'ring': 1.68, 'little': 1.72} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze file deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +12 deg; full-protocol result FAIL: VF2: 2 of
+  tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where thumb_cmc,
+  middle_mcp, middle_pip, ring_mcp, little_mcp stalled; full-protocol result FAIL: VF2: 1 of
   ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal', 'middle_middle',
   'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal', 'little_proximal',
-  'little_middle', 'little_distal'] touch the object (middle_proximal, little_proximal; digits
-  little, middle), need 4 lin.
+  'little_middle', 'little_distal'] touch the object (little_proximal; digits little), need 4
+  link(s) on 4 digit(s).
