@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 51.31, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 85.07, index_pip: 60.72, middle_mcp: 61.34, middle_pip: 61.82, ring_mcp: 34.4, ring_pip: 61.5, little_mcp: 22.88, little_pip: 49.14}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 26.31, thumb_mcp: 25.0, thumb_ip: 80.0, index_mcp: 110.07, index_pip: 85.72, middle_mcp: 86.34, middle_pip: 86.82, ring_mcp: 59.4, ring_pip: 86.5, little_mcp: 47.88, little_pip: 74.14}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 43.35, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 80.84, index_pip: 57.1, middle_mcp: 37.59, middle_pip: 78.7, ring_mcp: 13.07, ring_pip: 79.33, little_mcp: 15.42, little_pip: 51.87}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 33.35, thumb_mcp: 25.0, thumb_ip: 80.0, index_mcp: 90.84, index_pip: 67.1, middle_mcp: 47.59, middle_pip: 88.7, ring_mcp: 23.07, ring_pip: 89.02, little_mcp: 25.42, little_pip: 61.87}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,9 +21,10 @@ notes: >-
   `dexgrasp plan adapt`: palm moved 10.5 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 1.04, 'index': 0.92, 'middle': 0.92, 'ring': 1.0, 'little': 1.4} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze 25 deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: VF2: 3 of
-  ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal', 'middle_middle',
-  'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal', 'little_proximal',
-  'little_middle', 'little_distal'] touch the object (index_distal, middle_distal,
-  ring_distal; digits index, middle, ring.
+  tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc,
+  index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp, little_pip
+  stalled; full-protocol result FAIL: VF2: 3 of ['index_proximal', 'index_middle',
+  'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
+  'ring_middle', 'ring_distal', 'little_proximal', 'little_middle', 'little_distal'] touch the
+  object (index_distal, ring_distal, little_distal; digits index, little ....

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 8.66}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 29.93, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 70.13, index_pip: 78.32, middle_mcp: 54.54, middle_pip: 74.76, ring_mcp: 28.57, ring_pip: 56.96, little_mcp: 13.83, little_pip: 62.98}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 19.93, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 80.13, index_pip: 89.02, middle_mcp: 64.54, middle_pip: 89.02, ring_mcp: 38.57, ring_pip: 81.96, little_mcp: 23.83, little_pip: 72.98}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 29.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 70.12, index_pip: 78.32, middle_mcp: 54.54, middle_pip: 74.76, ring_mcp: 28.57, ring_pip: 56.96, little_mcp: 13.83, little_pip: 62.98}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 19.48, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 80.12, index_pip: 89.02, middle_mcp: 64.54, middle_pip: 89.02, ring_mcp: 38.57, ring_pip: 81.96, little_mcp: 23.83, little_pip: 72.98}}
 expected_contacts:
   - {vf: 1, links: [palm], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -25,9 +25,9 @@ notes: >-
   12 deg past contact. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
   mm; closest -0.1 mm before, +0.5 mm after): opened the pregrasp little x0.87; moved the
   grasp pose 0.6 mm back along the approach. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  seed 0, 3 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
   x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc, index_mcp, middle_mcp, ring_mcp,
-  little_mcp stalled; full-protocol result FAIL: VF1: 0 of ['palm'] touch the object (none;
-  digits none), need 1 link(s) on 1 digit(s); VF2: 4 of ['index_proximal', 'index_middle',
-  'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
-  'ring_middle', 'ring_distal', 'little_proximal', 'little_middle' ....
+  little_mcp, little_pip stalled; full-protocol result FAIL: VF1: 0 of ['palm'] touch the
+  object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 3 of ['index_proximal',
+  'index_middle', 'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal',
+  'ring_proximal', 'ring_middle', 'ring_distal', 'little_proximal', 'little_middle' ....

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 90, index_abd: 12.5, index_mcp: 10, middle_abd: 4.0, middle_mcp: 10, ring_abd: 4.0, ring_mcp: 10, little_abd: 12.5, little_mcp: 7.05}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 80.48, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 62.8, middle_pip: 21.94, ring_mcp: 50.44, ring_pip: 24.04, little_mcp: 35.33, little_pip: 17.84}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.48, thumb_mcp: 25.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 87.8, middle_pip: 46.94, ring_mcp: 75.44, ring_pip: 49.04, little_mcp: 60.33, little_pip: 42.84}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 80.48, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 62.8, middle_pip: 21.94, ring_mcp: 50.44, ring_pip: 24.04, little_mcp: 27.33, little_pip: 9.84}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.48, thumb_mcp: 25.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 87.8, middle_pip: 46.94, ring_mcp: 75.44, ring_pip: 49.04, little_mcp: 52.33, little_pip: 34.84}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -20,12 +20,12 @@ notes: >-
   Feix #11 Power Sphere adapted from 11_power_sphere.yaml (prim_sphere_70) to rubiks_cube by
   `dexgrasp plan adapt`: palm moved -6.5 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 1.36, 'index': 1.8, 'middle': 0.48, 'ring': 0.4, 'little': 0.24} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach cleared by
-  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -3.4 mm before, +0.5 mm
-  after): opened the pregrasp little x0.71; moved the grasp pose 3.9 mm back along the
-  approach. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 5 screened rollouts):
-  squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, little
-  closed +8 deg further; full-protocol result FAIL: VF1: 1 of ['palm', 'thumb_metacarpal',
-  'thumb_proximal', 'thumb_distal'] touch the object (thumb_proximal; digits thumb), need 2
-  link(s) on 1 digit(s); VF2: 3 of ['index_proximal', 'index_middle', 'index_distal',
-  'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal' ....
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 4, 6 screened rollouts): squeeze file deg, offset (4.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result FAIL: VF1: 1 of
+  ['palm', 'thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object
+  (thumb_proximal; digits thumb), need 2 link(s) on 1 digit(s); VF2: 2 of ['index_proximal',
+  'index_middle', 'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal',
+  'ring_proximal', 'ring_middle', 'r. Approach cleared by `dexgrasp plan approach` (margin 2.5
+  mm, palm 0.5 mm; closest -3.4 mm before, +0.5 mm after): opened the pregrasp little x0.71;
+  moved the grasp pose 3.9 mm back along the approach.

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 42.0, thumb_cmc: 10, index_abd: -0.0, index_mcp: 20, middle_abd: -0.0, middle_mcp: 20, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 42.0, thumb_cmc: 11.76, thumb_mcp: 1.41, thumb_ip: 0.7, index_mcp: 51.54, index_pip: 18.94, middle_mcp: 48.99, middle_pip: 17.38}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 36.76, thumb_mcp: 26.41, thumb_ip: 25.7, index_mcp: 76.54, index_pip: 43.94, middle_mcp: 73.99, middle_pip: 42.38}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 42.0, thumb_cmc: 27.76, thumb_mcp: 17.41, thumb_ip: 16.7, index_mcp: 67.54, index_pip: 34.94, middle_mcp: 64.99, middle_pip: 33.38}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 52.76, thumb_mcp: 42.41, thumb_ip: 41.7, index_mcp: 92.54, index_pip: 59.94, middle_mcp: 89.99, middle_pip: 58.38}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
@@ -20,10 +20,6 @@ notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to bottle_cap by `dexgrasp plan
   adapt`: palm moved 0.0 mm along its normal; auto-grasp closing fraction per digit {'thumb':
   0.32, 'index': 0.72, 'middle': 0.96} (1 = the template's grasp, 1.8 = never touched);
-  squeeze 12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6
-  screened rollouts): squeeze 25 deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
-  thumb_abd +0 deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object
-  (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
-  'middle_distal'] touch the object (none; digits none), need 2 link(s) on 2 digit(s);
-  disturbance +x: object bottle_cap flung away; disturbance -x: object bottle_cap flung away;
-  d.
+  squeeze 12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 5
+  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
+  thumb_abd +0 deg, index+middle+thumb closed +16 deg further; full-protocol result PASS.
