@@ -310,14 +310,13 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             res.reasons.append("self-collision: " + ", ".join(f"{a}-{b}" for a, b, _ in
                                                                res.self_collisions))
         failed_before_contacts = bool(res.reasons)
+        touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
         if proto.check_contacts:
-            touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
             for vf in posture.expected_contacts:
                 why = vf.unmet(touching)
                 if why:
                     res.reasons.append(why)
-        touched = any(f > CONTACT_FORCE_N for f in links.values())
-        if proto.fail_fast and (failed_before_contacts or (res.reasons and not touched)):
+        if proto.fail_fast and (failed_before_contacts or (res.reasons and not touching)):
             # screening (dexgrasp plan): the grasp already failed; skip the disturbances. A
             # grasp that touches the object but misses an expected contact still runs them
             # (to the first it fails), so a search can tell a hold from a loss

@@ -99,10 +99,11 @@ class ContactGroup:
         too few touch at all). The group is met (:meth:`unmet`, on the links pressing above a
         threshold) exactly when this margin exceeds that threshold: a pass whose margin sits
         just above it holds by a thread."""
-        f = sorted((float(forces.get(ln, 0.0)) for ln in self.links), reverse=True)
+        per_link = {ln: float(forces.get(ln, 0.0)) for ln in self.links}
         digit: dict[str, float] = {}
-        for ln in self.links:
-            digit[digit_of(ln)] = max(digit.get(digit_of(ln), 0.0), float(forces.get(ln, 0.0)))
+        for ln, v in per_link.items():
+            digit[digit_of(ln)] = max(digit.get(digit_of(ln), 0.0), v)
+        f = sorted(per_link.values(), reverse=True)
         g = sorted(digit.values(), reverse=True)
 
         def kth(v, k):
