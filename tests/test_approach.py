@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -28,7 +29,9 @@ from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import actuator_limits_deg, library_dir, load_posture
 
 LIB = library_dir()
-PINCH = LIB / "09_palmar_pinch.yaml"      # the curled middle finger runs into the coin
+# #9 as it stood until 2026-12-18 (its library file has since been cleared and re-tuned):
+# the curled middle finger runs into the coin
+PINCH = Path(__file__).parent / "data" / "palmar_pinch_2026-12-18" / "09_palmar_pinch.yaml"
 LARGE = LIB / "01_large_diameter.yaml"    # its palm lands 0.6 mm from the cylinder
 
 

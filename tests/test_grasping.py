@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,11 +15,13 @@ from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import library_dir, load_posture
 
 BASE = library_dir() / "01_large_diameter.yaml"
-# VF1 thumb_distal, VF2 index_distal. It passes the ``lenient`` protocol (the default without
-# the approach criterion): its curled middle finger presses the fixed coin with 190 N on the way
-# in and holds it in the pinch, which the default protocol fails. The validator's other negative
+# #9 Palmar Pinch as it stood until 2026-12-18 (tests/data; the library's file has since had its
+# approach cleared and been re-tuned, and passes the default protocol). VF1 thumb_distal, VF2
+# index_distal. It passes the ``lenient`` protocol (the default without the approach
+# criterion): its curled middle finger presses the fixed coin with 190 N on the way in and
+# holds it in the pinch, which the default protocol fails. The validator's other negative
 # controls below are each checked against this lenient pass, so each changes one thing.
-PINCH = library_dir() / "09_palmar_pinch.yaml"
+PINCH = Path(__file__).parent / "data" / "palmar_pinch_2026-12-18" / "09_palmar_pinch.yaml"
 
 
 @pytest.fixture(scope="module")

@@ -438,3 +438,20 @@ def test_validate_searches_a_folder_with_its_subfolders(capsys, tmp_path):
     (nested / "01_large_diameter.yaml").write_text("feix: {id: 1}\n")
     assert main(["library", "validate", str(tmp_path)]) == 2
     assert "01_large_diameter.yaml" in capsys.readouterr().out
+
+
+def test_index_finger_extension_keeps_its_index_out_of_the_light_tool_wrap():
+    """#17 Index Finger Extension was derived (in both libraries) from #5 Light Tool's posture
+    on the same handle; what makes it the other type is its index: extended (PIP crank at 0,
+    so PIP and DIP straight) at grasp and squeeze, where #5 curls it around the handle, and
+    expected on the handle as its own virtual finger (VF3), not as part of the wrap (VF2)."""
+    for lib in (LIB, LIB.parent / "feix_opposed_thumb"):
+        ext = load_posture(lib / "17_index_finger_extension.yaml")
+        tool = load_posture(lib / "05_light_tool.yaml")
+        pip = ACTUATOR_NAMES.index("index_pip")
+        for kf_ext, kf_tool in zip(ext.keyframes[1:], tool.keyframes[1:], strict=True):
+            assert kf_ext.actuators[pip] == 0.0
+            assert kf_tool.actuators[pip] > np.radians(80.0)
+        groups = {g.vf: set(g.links) for g in ext.expected_contacts}
+        assert groups[3] == {"index_proximal", "index_middle", "index_distal"}
+        assert not any(link.startswith("index_") for link in groups[2])

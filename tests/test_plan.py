@@ -25,6 +25,8 @@ from dexgrasp.library.posture import (
     validate_file,
 )
 
+# #9 as it stood until 2026-12-18: passes `lenient`; its curled middle finger shoves the coin
+SHOVING_PINCH = Path(__file__).parent / "data" / "palmar_pinch_2026-12-18" / "09_palmar_pinch.yaml"
 LIB = library_dir()
 FILES = sorted(LIB.glob("*.yaml"))
 LARGE = LIB / "01_large_diameter.yaml"
@@ -222,7 +224,7 @@ def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
     import json
 
     from dexgrasp.cli import main
-    src = LIB / "09_palmar_pinch.yaml"
+    src = SHOVING_PINCH
     path = tmp_path / src.name
     shutil.copy(src, path)
     capsys.readouterr()
@@ -309,7 +311,7 @@ def test_clear_candidate_is_the_cleared_approach_and_tune_notes_keep_it():
     note replaces an old one but keeps the approach sentence."""
     from dexgrasp.grasping.approach import clear_approach
     from dexgrasp.grasping.plan import _without_tune_note
-    data = yaml.safe_load((LIB / "09_palmar_pinch.yaml").read_text())
+    data = yaml.safe_load(SHOVING_PINCH.read_text())
     cleared, _ = clear_approach(data, retreat=True)
     assert apply_candidate(data, Candidate(clear=True)) == cleared
     assert "approach cleared" in Candidate(clear=True).label()

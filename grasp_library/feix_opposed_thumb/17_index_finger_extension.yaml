@@ -1,31 +1,33 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
 # Feix #17 Index Finger Extension on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
-# ported from grasp_library/feix by `dexgrasp plan thumb`;
+# derived from this library's #5 Light Tool (index extended);
 # judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
 feix: {id: 17, name: Index Finger Extension, category: power, opposition: palm, virtual_fingers: "3-5", thumb: adducted, vf3: "2"}
 object: prim_tool_handle
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-35.5, 40.4, -35.8]
-  rpy_deg: [35.0, 0.0, 0.0]
+  position_mm: [-31.65, -91.19, -15.62]
+  rpy_deg: [-80.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_abd: -0.0, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -52.91, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 35.45}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 46, middle_mcp: 106.1, middle_pip: 84.5, ring_mcp: 120, ring_pip: 88.6, little_mcp: 120, little_pip: 89, thumb_abd: -52.91, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 35.45}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 50, middle_mcp: 110.1, middle_pip: 88.5, ring_mcp: 120, ring_pip: 89, little_mcp: 120, little_pip: 89, thumb_abd: -44.11, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 56.98}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 6.25, thumb_abd: -60.0, thumb_cmc: 72.39, thumb_mcp: 0.0, thumb_ip: 46.36}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 100, index_pip: 0, middle_mcp: 84.4, middle_pip: 89.02, ring_mcp: 42.9, ring_pip: 89, little_mcp: 25.2, little_pip: 81.9, thumb_abd: -60.0, thumb_cmc: 56.69, thumb_mcp: 0.0, thumb_ip: 53.13}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {index_mcp: 110, index_pip: 0, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 82.9, ring_pip: 89.02, little_mcp: 65.2, little_pip: 89.02, thumb_abd: -60.0, thumb_cmc: 2.86, thumb_mcp: 89.04, thumb_ip: 2.43}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 3, min_digits: 3}
   - {vf: 3, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
 notes: >-
-  Index finger extension: a 25 mm handle held diagonally by middle, ring and little against
-  the palm, the index extended along the handle (VF3) and the thumb on its side. Weak first
-  guess: the kinematic search did not bring the index or the palm onto the handle. Ported from
-  grasp_library/feix by `dexgrasp plan thumb` (the thumb's four actuators re-solved for this
-  hand so its pad lands where the built-in thumb put it: worst keyframe pad error 13.5 mm, pad
-  normal 45.8 deg, thumb penetration 11.85 mm; the fingers, palm pose and object kept).
-  `dexgrasp library check --spec` (protocol dexgrasp): FAIL: VF1: 0 of ['palm',
-  'thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object (none; digits none),
-  need 1 link(s) on 1 digit(s); VF2: 0 of ['middle_proximal', 'middle_middle',
-  'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal' ...
+  Index finger extension: the 25 mm handle held by middle, ring and little (VF2) against the
+  thumb's proximal phalanx (VF1; the palm does not touch it), the index out of the wrap and
+  extended (PIP crank at 0, so PIP and DIP straight), resting on the handle with its proximal
+  phalanx (VF3). Re-made on 2026-12-18 from this library's #5 Light Tool (tuned for this hand;
+  it holds the same handle in all six directions but misses the palm): the same hand pose and
+  keyframes with the index's PIP crank held at 0 and its MCP driven to 100 deg (grasp) and 110
+  deg (squeeze). The port of the built-in first guess lost the handle at release. The handle
+  crosses the extended index at about 84 deg instead of lying along it as in Feix's picture:
+  the hand pose turned 15 or 30 deg about the palm normal towards the hypothenar diagonal (as
+  the built-in #17 is) lost the index's contact or the handle in `plan tune --spec --budget
+  8`. `dexgrasp library check --spec` (protocol dexgrasp): PASS, drift 0.18 mm, rotation 1.2
+  deg, epsilon 0.30; the index presses with 0.28 N, the weakest expected contact.
