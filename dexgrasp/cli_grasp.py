@@ -63,7 +63,8 @@ def library_check(files, protocol, render, motors, spec, as_json):
                        f"  rot {fmt(res.rotation_deg, 'deg')}  pen "
                        f"{fmt(res.penetration_mm, 'mm')}  eps "
                        f"{'-' if res.epsilon is None else f'{res.epsilon:.4f}'}  weakest "
-                       f"contact {'-' if margin is None else f'{margin:.3g} N'}")
+                       f"contact {'-' if margin is None else f'{margin:.3g} N'}  release "
+                       f"shift {fmt(res.release_shift_mm, 'mm')}")
             for why in res.reasons:
                 click.echo(f"      {why}")
     if as_json:

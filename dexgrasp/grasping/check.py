@@ -84,6 +84,13 @@ class PostureResult:
     #: [N] (the lowest :meth:`ContactGroup.margin_n` over its groups): the contact rule passes
     #: above ``CONTACT_FORCE_N``, so a margin near it is a pass by a thread (None: no groups)
     contact_margin_n: float | None = None
+    #: how far the object moved in the palm frame between the instant the fixture let go and
+    #: the end of the settle [mm] and how far it turned [deg]: a staged grasp holds the object
+    #: where the squeeze left it, while a grasp the object only falls into (pushed by a digit
+    #: that jammed against the fixed object, say) moves it a long way here. A diagnostic, not
+    #: a pass criterion (None: no fixture, or the rollout failed before the settle)
+    release_shift_mm: float | None = None
+    release_rotation_deg: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -287,14 +294,21 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         res.hand_self_contact_n = round(_contact_n(r, r.hand.body_id), 4)
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
             r.grasp_snapshot = r.save()
+        T_release = None
         if fix is not None:
             _record_release(res, r, body)
+            T_release = _object_in_palm(r, body)
             p.removeConstraint(fix, physicsClientId=r.cid)
         squeeze = kf[-1].actuators
         tr = r.run([Keyframe(squeeze, proto.settle_s, powered=hold_power, label="settle")])
         if tr.status != "ok":
             res.reasons.append(f"settle: {tr.reason}")
             return (res, r) if keep_open else res
+        if T_release is not None:
+            T_settled = _object_in_palm(r, body)
+            res.release_shift_mm = round(float(np.linalg.norm(
+                T_settled[:3, 3] - T_release[:3, 3])) * 1e3, 3)
+            res.release_rotation_deg = round(_rot_deg(T_release[:3, :3], T_settled[:3, :3]), 3)
         res.max_current_a = float(np.abs(tr["current_a"]).max())
         links, pts, nrm = _contacts(r, body)
         res.contact_links = {k: round(v, 4) for k, v in sorted(links.items())}

@@ -19,16 +19,21 @@ expected_contacts:
 notes: >-
   Palmar: a flat plate pressed against the palm by the fingers curled over its distal edge,
   the plate shifted ulnarly so that the adducted thumb (at rest) stays beside its radial edge.
-  The resting thumb lies in the index finger's flexion path, so the index stops on the thumb:
-  to be tuned (e.g. thumb slightly abducted). Kinematic search: links within 1 mm of the
-  object at the grasp keyframe: little_proximal, middle_proximal, palm, ring_proximal. The
-  search found no posture free of self-collision or approach collision; tune before use.
-  Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -3.4 mm
-  before, +0.5 mm after): moved the grasp pose 3.9 mm back along the approach. Tuned by
-  `dexgrasp plan tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
-  thumb_mcp, thumb_ip, index_mcp, index_pip, middle_mcp, ring_mcp, little_mcp stalled;
-  full-protocol result FAIL: VF1: 0 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
-  'thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0
-  of ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal', 'middle_middle',
-  'middle_distal', 'ring_proximal', 'ring_middle' ....
+  Why it cannot pass on this hand (a kinematic sweep of each finger's MCP and PIP actuators,
+  2026-12-18): no fingertip pad that faces the palm (pad normal within 45 deg of palm -x) over
+  the palm (proximal of its MCP) comes closer than 28.3 mm to the palm face, and no pad that
+  faces palm-ward at all closer than 12.9 mm, so the fingers cannot press the 8 mm plate onto
+  the palm: an object pressed there by the fingertips must be about 28 mm thick or more. The
+  resting thumb lies in the index finger's flexion path, so the index stops on the thumb: to
+  be tuned (e.g. thumb slightly abducted). Kinematic search: links within 1 mm of the object
+  at the grasp keyframe: little_proximal, middle_proximal, palm, ring_proximal. The search
+  found no posture free of self-collision or approach collision; tune before use. Approach
+  cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest -3.4 mm before,
+  +0.5 mm after): moved the grasp pose 3.9 mm back along the approach. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where thumb_mcp,
+  thumb_ip, index_mcp, index_pip, middle_mcp, ring_mcp, little_mcp stalled; full-protocol
+  result FAIL: VF1: 0 of ['palm', 'thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch
+  the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_proximal',
+  'index_middle', 'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal',
+  'ring_proximal', 'ring_middle' ....
