@@ -287,3 +287,14 @@ def test_an_unknown_grasp_protocol_is_an_input_error_before_any_trial(capsys, tm
     assert rc == 2 and out == ""
     assert f"{p}:4: params.protocol: must be one of 'dexgrasp'" in err and "guarded" in err
     assert not (tmp_path / "r").exists()
+
+
+def test_a_grasp_set_naming_a_missing_posture_file_is_an_input_error(capsys, tmp_path):
+    """A typo in ``params.files`` stops the run before any trial with one line naming the
+    field and the file (exit 2), rather than 'running' one error trial per listed file."""
+    exp = Path(__file__).resolve().parents[1] / "experiments" / "feix_taxonomy.yaml"
+    rc, _, err = run(capsys, "run", "experiment", exp, "-o", tmp_path / "r", "--set",
+                     "params.files=[grasp_library/feix/01_large_diameter.yaml, nope.yaml]")
+    assert rc == 2 and "params.files: no such posture file" in err and "nope.yaml" in err
+    assert "01_large_diameter" not in err
+    assert not (tmp_path / "r" / "trials.jsonl").exists()

@@ -39,7 +39,13 @@ def _root() -> Path:
 def _files(config) -> list[Path]:
     prm = config["params"]
     if prm["files"]:
-        return [Path(f) if Path(f).is_absolute() else _root() / f for f in prm["files"]]
+        files = [Path(f) if Path(f).is_absolute() else _root() / f for f in prm["files"]]
+        missing = [str(f) for f in files if not f.is_file()]
+        if missing:   # an input error before any trial runs, not one error per trial
+            from dexgrasp.errors import InputError
+            raise InputError(f"params.files: no such posture file: {', '.join(missing)} "
+                             f"(paths are relative to the repository, {_root()})")
+        return files
     d = Path(prm["library"])
     d = d if d.is_absolute() else _root() / d
     return sorted(d.glob("*.yaml"))
