@@ -12,8 +12,8 @@ in A fails in B.
 
 Metrics are read from each record's ``metrics`` mapping in the units the experiment reports
 them (for ``grasp_set``: ``drift_mm`` [mm], ``rotation_deg`` [deg], ``epsilon`` [-],
-``contact_margin_n`` [N], the weakest expected contact; runs made before it existed show
-``-``).
+``contact_margin_n`` [N], the weakest expected contact, ``release_shift_mm`` [mm], how far
+the object moved when the fixture let go; runs made before they existed show ``-``).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ __all__ = ["compare_runs", "format_comparison", "format_comparison_markdown", "c
            "METRICS", "CHANGES"]
 
 #: metrics compared by default (``grasp_set`` records; other kinds name theirs)
-METRICS = ("drift_mm", "rotation_deg", "epsilon", "contact_margin_n")
+METRICS = ("drift_mm", "rotation_deg", "epsilon", "contact_margin_n", "release_shift_mm")
 #: how a trial moved from run A to run B
 CHANGES = ("both", "only_a", "only_b", "neither", "missing")
 _LABEL = {"both": "pass in both", "only_a": "only in A", "only_b": "only in B",
