@@ -29,7 +29,7 @@ from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import actuator_limits_deg, library_dir, load_posture
 
 LIB = library_dir()
-# #9 as it stood until 2026-12-18 (its library file has since been cleared and re-tuned):
+# #9 as it stood until 2026-12-18 (its library file has since been re-made without the shove):
 # the curled middle finger runs into the coin
 PINCH = Path(__file__).parent / "data" / "palmar_pinch_2026-12-18" / "09_palmar_pinch.yaml"
 LARGE = LIB / "01_large_diameter.yaml"    # its palm lands 0.6 mm from the cylinder

@@ -15,12 +15,12 @@ from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.library.posture import library_dir, load_posture
 
 BASE = library_dir() / "01_large_diameter.yaml"
-# #9 Palmar Pinch as it stood until 2026-12-18 (tests/data; the library's file has since had its
-# approach cleared and been re-tuned, and passes the default protocol). VF1 thumb_distal, VF2
-# index_distal. It passes the ``lenient`` protocol (the default without the approach
-# criterion): its curled middle finger presses the fixed coin with 190 N on the way in and
-# holds it in the pinch, which the default protocol fails. The validator's other negative
-# controls below are each checked against this lenient pass, so each changes one thing.
+# #9 Palmar Pinch as it stood until 2026-12-18 (tests/data; the library's file has since been
+# re-made without the shove). VF1 thumb_distal, VF2 index_distal. It passes the ``lenient``
+# protocol (the default without the approach criterion): its curled middle finger presses
+# the fixed coin with 190 N on the way in and holds it in the pinch, which the default
+# protocol fails. The validator's other negative controls below are each checked against
+# this lenient pass, so each changes one thing.
 PINCH = Path(__file__).parent / "data" / "palmar_pinch_2026-12-18" / "09_palmar_pinch.yaml"
 
 

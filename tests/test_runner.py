@@ -298,3 +298,6 @@ def test_a_grasp_set_naming_a_missing_posture_file_is_an_input_error(capsys, tmp
     assert rc == 2 and "params.files: no such posture file" in err and "nope.yaml" in err
     assert "01_large_diameter" not in err
     assert not (tmp_path / "r" / "trials.jsonl").exists()
+    rc, _, err = run(capsys, "run", "experiment", exp, "-o", tmp_path / "r", "--set",
+                     f"params.library={tmp_path / 'empty'}")
+    assert rc == 2 and "params.library: no posture files" in err

@@ -37,18 +37,23 @@ def _root() -> Path:
 
 
 def _files(config) -> list[Path]:
+    """The posture files of the run; a missing one is an input error before any trial runs
+    (not one error trial per file, nor an empty run)."""
+    from dexgrasp.errors import InputError
     prm = config["params"]
+    where = f"(paths are relative to the repository, {_root()})"
     if prm["files"]:
         files = [Path(f) if Path(f).is_absolute() else _root() / f for f in prm["files"]]
         missing = [str(f) for f in files if not f.is_file()]
-        if missing:   # an input error before any trial runs, not one error per trial
-            from dexgrasp.errors import InputError
-            raise InputError(f"params.files: no such posture file: {', '.join(missing)} "
-                             f"(paths are relative to the repository, {_root()})")
+        if missing:
+            raise InputError(f"params.files: no such posture file: {', '.join(missing)} {where}")
         return files
     d = Path(prm["library"])
     d = d if d.is_absolute() else _root() / d
-    return sorted(d.glob("*.yaml"))
+    files = sorted(d.glob("*.yaml"))
+    if not files:
+        raise InputError(f"params.library: no posture files (*.yaml) in {d} {where}")
+    return files
 
 
 def make_trials(config):
