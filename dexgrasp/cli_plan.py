@@ -151,21 +151,50 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
 
 @plan_group.command("thumb")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
-@click.option("--retarget-from", "src_spec", required=True,
+@click.option("--retarget-from", "src_spec", default=None,
               type=click.Path(dir_okay=False, exists=True),
-              help="Hand description the files were written for.")
+              help="Hand description the files were written for: land every keyframe's thumb "
+                   "pad where that hand put it.")
+@click.option("--seat", is_flag=True,
+              help="Instead close the thumb onto the object: its pad on the object's surface "
+                   "facing it at the grasp, the palm, object and fingers kept.")
+@click.option("--standoff-mm", default=1.0, show_default=True, type=click.FloatRange(0, 10),
+              help="With --seat: the pad's distance outside the object's surface at the grasp "
+                   "[mm].")
+@click.option("--squeeze-deg", default=8.0, show_default=True, type=click.FloatRange(0, 30),
+              help="With --seat: how far the squeeze closes the thumb's flexion past the grasp "
+                   "[deg].")
 @click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to solve for (default: the built-in hand).")
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--write", is_flag=True, help="Write the re-solved thumb into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_thumb(files, src_spec, dst_spec, seed, write, as_json):
-    """Re-solve the thumb of POSTURE_FILE... for another hand: every keyframe's thumb pad
-    lands where the --retarget-from hand put it (kinematic; python-fcl collisions).
+def plan_thumb(files, src_spec, seat, standoff_mm, squeeze_deg, dst_spec, seed, write, as_json):
+    """Re-solve the thumb of POSTURE_FILE... (kinematic; python-fcl collisions), one of:
 
-    Reports per file the worst keyframe's pad position error [mm], pad normal error [deg]
-    and thumb penetration into the hand [mm]. See dexgrasp.grasping.thumb."""
-    from dexgrasp.grasping.thumb import retarget_thumb
+    --retarget-from HAND: for another hand, every keyframe's thumb pad lands where HAND put
+    it. Reports per file the worst keyframe's pad position error [mm], pad normal error [deg]
+    and thumb penetration into the hand [mm].
+
+    --seat: the thumb closes onto the object (the side of a wrap, a lateral or a stick
+    grasp): at the grasp its pad lies --standoff-mm outside the object's surface facing it,
+    no thumb link in the object or the hand; the pregrasp opens the thumb's flexion 25 deg,
+    the squeeze closes it --squeeze-deg past the grasp. Reports the pad's distance [mm], its normal
+    against the direction to the surface [deg] and the worst thumb penetration [mm].
+
+    Judge the result with `dexgrasp library check`. See dexgrasp.grasping.thumb."""
+    from dexgrasp.grasping.thumb import retarget_thumb, seat_thumb
+    if bool(src_spec) == seat:
+        raise click.UsageError("give exactly one of --retarget-from FILE and --seat")
+    if seat:
+        _resolve_files(files, dst_spec, write, as_json,
+                       lambda data, dst, hc: seat_thumb(data, dst, hc, standoff_mm=standoff_mm,
+                                                        squeeze_deg=squeeze_deg, seed=seed),
+                       lambda fit: fit._asdict(),
+                       lambda fit: (f"pad {fit.distance_mm:.2f} mm from the surface, normal "
+                                    f"{fit.normal_deg:.1f} deg off, penetration "
+                                    f"{fit.penetration_mm:.2f} mm"))
+        return
     src = _kin(src_spec)
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: retarget_thumb(data, src, dst, hc, seed=seed),
@@ -201,6 +230,64 @@ def plan_pad(files, dst_spec, seed, write, as_json):
                                 f"mm, normals {dict(zip(fit.digits, fit.normal_deg, strict=True))}"
                                 f" deg, penetration {fit.penetration_mm:.2f} mm, opposition gap "
                                 f"{fit.opposition_gap:.2f}"))
+
+
+@plan_group.command("settle")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--protocol", default="dexgrasp", show_default=True,
+              type=click.Choice(list(PROTOCOLS)), help="Validation protocol of the rounds.")
+@click.option("--rounds", default=2, show_default=True, type=click.IntRange(1, 5),
+              help="Re-stagings tried, each from the previous one's settled pose.")
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description (default: the built-in hand).")
+@click.option("--write", is_flag=True, help="Write the best round's hand pose into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_settle(files, protocol, rounds, dst_spec, write, as_json):
+    """Re-stage POSTURE_FILE... where its grasp settles: the hand pose moves to where the
+    object came to rest in the hand after the fixture let go, so the staged object sits where
+    the digits hold it (actuator targets, approach and expected contacts kept). Each round is
+    judged by the full protocol; the round that passes with the least release shift is kept,
+    or none when none beats the posture as it was. Reports every round's pass, release shift
+    and drift [mm]. See dexgrasp.grasping.settle."""
+    from pathlib import Path
+
+    import yaml
+
+    from dexgrasp.grasping.plan import _header, dump_posture_text
+    from dexgrasp.grasping.settle import settle_posture
+    from dexgrasp.library.posture import load_posture
+    for f in files:
+        load_posture(f)
+    kin = _kin(dst_spec) if dst_spec else None
+    rows = []
+    for f in files:
+        text = Path(f).read_text()
+        data = yaml.safe_load(text)
+        res = settle_posture(data, Path(f).name, kin=kin, protocol=protocol, rounds=rounds,
+                             header=_header(text),
+                             log=None if as_json else (lambda m, f=f: click.echo(f"{f}: {m}")))
+        rows.append({"file": f, **res.to_dict()})
+        write_f = write and res.best > 0
+        if write_f:
+            b = res.rounds[res.best]
+            new = dict(res.data)
+            new["notes"] = (str(data.get("notes", "")).rstrip() + (
+                f" Re-staged by `dexgrasp plan settle` (protocol {protocol}, round {res.best}): "
+                f"the hand pose moved {res.moved_mm:.1f} mm and turned {res.turned_deg:.1f} deg "
+                f"to where the grasp settled; release shift {res.rounds[0].release_shift_mm} mm "
+                f"before, {b.release_shift_mm} mm after.")).strip()
+            Path(f).write_text(dump_posture_text(new, _header(text)))
+            load_posture(f)
+        if not as_json:
+            b = res.rounds[res.best]
+            click.echo(f"{f}: " + ("kept as it was" if res.best == 0 else
+                                   f"round {res.best}: moved {res.moved_mm:.1f} mm, turned "
+                                   f"{res.turned_deg:.1f} deg, "
+                                   f"{'PASS' if b.passed else 'FAIL'}, release shift "
+                                   f"{b.release_shift_mm} mm") +
+                       ("  (written)" if write_f else ""))
+    if as_json:
+        click.echo(json.dumps(rows, indent=2, default=str))
 
 
 @plan_group.command("approach")

@@ -312,15 +312,24 @@ OPPOSED_FILES = sorted(OPPOSED.glob("*.yaml"))
 
 def test_opposed_thumb_library_holds_feix_types_that_validate():
     """grasp_library/feix_opposed_thumb: files named and attributed like their grasp_library/
-    feix counterparts (same type, object and expected contacts), valid by the same schema."""
+    feix counterparts (same type and expected contacts, and the same object unless the notes
+    say why not: "The object is the ..., not the built-in library's ..."), valid by the same
+    schema; most keep the object, so the two experiments compare type by type."""
     import yaml
     assert OPPOSED_FILES
+    same_object = 0
     for p in OPPOSED_FILES:
         assert validate_file(p) == [], p.name
         mine, base = yaml.safe_load(p.read_text()), yaml.safe_load((LIB / p.name).read_text())
-        for key in ("feix", "object", "expected_contacts"):
+        for key in ("feix", "expected_contacts"):
             assert mine[key] == base[key], (p.name, key)
+        if mine["object"] == base["object"]:
+            same_object += 1
+        else:
+            notes = " ".join(mine["notes"].split())
+            assert "not the built-in library's" in notes, (p.name, mine["object"])
         assert p.read_text().splitlines()[0] == SCHEMA_COMMENT, p.name
+    assert same_object >= 30
 
 
 def test_opposed_thumb_library_covers_the_whole_taxonomy():

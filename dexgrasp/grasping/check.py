@@ -91,6 +91,11 @@ class PostureResult:
     #: a pass criterion (None: no fixture, or the rollout failed before the settle)
     release_shift_mm: float | None = None
     release_rotation_deg: float | None = None
+    #: where the grasp settled, as a posture's ``hand_pose``: the palm frame in the object
+    #: frame at the end of the settle, ``{"position_mm": [x, y, z], "rpy_deg": [roll, pitch,
+    #: yaw]}`` (URDF fixed-axis roll-pitch-yaw). Staging the posture there puts the fixed
+    #: object where the grasp holds it (``dexgrasp plan settle``). None: the settle not reached
+    settled_hand_pose: dict | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -104,6 +109,14 @@ def _rot_deg(Ra, Rb) -> float:
 def planned_object_in_palm(posture) -> np.ndarray:
     """The object's pose in the palm frame (4x4) as the posture places it, before any motion."""
     return np.linalg.inv(posture.hand_pose_T_object_palm)
+
+
+def _hand_pose_of(T_object_palm) -> dict:
+    """A posture's ``hand_pose`` mapping (mm, URDF roll-pitch-yaw in deg) of a 4x4 pose."""
+    from dexgrasp.hand.urdf import matrix_to_rpy
+    return {"position_mm": [round(float(v) * 1e3, 2) for v in T_object_palm[:3, 3]],
+            "rpy_deg": [round(float(np.degrees(v)), 2)
+                        for v in matrix_to_rpy(T_object_palm[:3, :3])]}
 
 
 def _object_in_palm(r, body) -> np.ndarray:
@@ -304,8 +317,9 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         if tr.status != "ok":
             res.reasons.append(f"settle: {tr.reason}")
             return (res, r) if keep_open else res
+        T_settled = _object_in_palm(r, body)
+        res.settled_hand_pose = _hand_pose_of(np.linalg.inv(T_settled))
         if T_release is not None:
-            T_settled = _object_in_palm(r, body)
             res.release_shift_mm = round(float(np.linalg.norm(
                 T_settled[:3, 3] - T_release[:3, 3])) * 1e3, 3)
             res.release_rotation_deg = round(_rot_deg(T_release[:3, :3], T_settled[:3, :3]), 3)

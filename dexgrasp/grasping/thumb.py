@@ -44,7 +44,8 @@ from scipy.optimize import least_squares
 
 from dexgrasp.hand.names import ACTUATOR_NAMES
 
-__all__ = ["THUMB_ACTS", "retarget_thumb", "ThumbFit", "PadFit", "synthesize_pad_grasp"]
+__all__ = ["THUMB_ACTS", "retarget_thumb", "ThumbFit", "PadFit", "synthesize_pad_grasp",
+           "SeatFit", "seat_thumb"]
 
 THUMB_ACTS = ("thumb_abd", "thumb_cmc", "thumb_mcp", "thumb_ip")
 _IDX = np.array([ACTUATOR_NAMES.index(n) for n in THUMB_ACTS])
@@ -341,6 +342,23 @@ def _others_base(kin, base, digits, others: str) -> np.ndarray:
     return A
 
 
+def _setup(data, kin, hc, seed):
+    """What the planners below share: the hand's collision model (``hc`` or built), the
+    actuator limits [deg], a generator seeded with ``seed``, every keyframe's full actuator map
+    [deg], the indices of the last grasp and squeeze keyframes, and ``T_object_palm``."""
+    from dexgrasp.grasping.check import _hand_collision
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    from dexgrasp.kinematics.chain import transform
+    from dexgrasp.library.posture import actuator_limits_deg
+    kfs = data["keyframes"]
+    hp = data["hand_pose"]
+    T_op = transform(np.asarray(hp["position_mm"], float) * 1e-3,
+                     np.radians(hp.get("rpy_deg", [0, 0, 0])))
+    return (hc or _hand_collision(kin.spec), actuator_limits_deg(),
+            np.random.default_rng(seed), effective_actuators(kfs),
+            last_stage(kfs, "grasp"), last_stage(kfs, "squeeze"), T_op)
+
+
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                          open_deg: float = 25.0, squeeze_deg: float = 12.0, seed: int = 0,
                          n_starts: int = 12):
@@ -360,16 +378,9 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
-    from dexgrasp.grasping.check import _hand_collision
-    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    from dexgrasp.grasping.plan import effective_actuators
     from dexgrasp.kinematics.chain import transform
-    from dexgrasp.library.posture import actuator_limits_deg
-    hc = hc or _hand_collision(kin.spec)
-    lim = actuator_limits_deg()
-    rng = np.random.default_rng(seed)
-    kfs = data["keyframes"]
-    eff = effective_actuators(kfs)
-    gi, si = last_stage(kfs, "grasp"), last_stage(kfs, "squeeze")
+    hc, lim, rng, eff, gi, si, T_op = _setup(data, kin, hc, seed)
     digits = tuple(d for d in _DIGIT_ACTS if any(ln.split("_")[0] == d
                                                  for g in data["expected_contacts"]
                                                  for ln in g["links"]))
@@ -381,8 +392,6 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     lo, hi = kin.actuator_limits.lo[idx], kin.actuator_limits.hi[idx]
     span = hi - lo
     hp = data["hand_pose"]
-    T_op = transform(np.asarray(hp["position_mm"], float) * 1e-3,
-                     np.radians(hp.get("rpy_deg", [0, 0, 0])))
     T_po0 = np.linalg.inv(T_op)
     R_po = T_po0[:3, :3]
     meshes, objs = _parts(data["object"])
@@ -594,3 +603,100 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         f"{best_how[1]} mm (least sweep clearance {best_c * 1e3:.1f} mm), squeeze "
         f"{squeeze_deg:g} deg past the grasp.")
     return best_d, fit
+
+
+# ---- seating the thumb on the object ---------------------------------------------------------
+class SeatFit(NamedTuple):
+    """The thumb seated on the object at the grasp: its pad's distance to the object surface
+    [mm], the angle between the pad normal and the direction to the nearest surface point
+    [deg], the worst penetration of a thumb link into the object or the hand [mm], and the
+    thumb actuators of the grasp keyframe [deg]."""
+
+    distance_mm: float
+    normal_deg: float
+    penetration_mm: float
+    actuators_deg: dict
+
+
+def seat_thumb(data: dict, kin, hc=None, *, standoff_mm: float = 1.0, open_deg: float = 25.0,
+               squeeze_deg: float = 8.0, seed: int = 0, n_starts: int = 16):
+    """``data`` with the thumb re-solved to close onto the object, everything else kept: the
+    palm pose, the object and every finger as the posture has them at its grasp keyframe;
+    the thumb's four actuators solved (bounded least squares from the posture's own thumb and
+    ``n_starts`` seeded starts) so that its pad (``thumb_tip``) lies ``standoff_mm`` outside
+    the object's collision surface with its normal towards the nearest surface point, no
+    thumb link inside the object, the palm or a finger (python-fcl penalty). The thumb for
+    the side of a wrap or a lateral grasp, where :func:`retarget_thumb` has no source thumb
+    that this hand can follow and :func:`synthesize_pad_grasp` would move the object off the
+    fingers that hold it. The grasp keyframe takes the solution; the pregrasp opens the
+    thumb's flexion (``thumb_cmc``, ``thumb_mcp``, ``thumb_ip``) by ``open_deg``, the squeeze
+    closes it ``squeeze_deg`` past the grasp (each within its limits). Returns ``(new data,
+    SeatFit)``."""
+    import fcl
+
+    from dexgrasp.grasping.adapt import _link_distance, _parts
+    hc, lim, rng, eff, gi, si, T_op = _setup(data, kin, hc, seed)
+    meshes, objs = _parts(data["object"])
+    faces = _face_planes(meshes)
+    probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
+    base = np.radians([eff[gi][n] for n in ACTUATOR_NAMES])
+    pairs = _thumb_pairs(hc)
+    lo, span = _norm_bounds(kin)
+
+    def poses(u):
+        A = base.copy()
+        A[_IDX] = lo + span * np.clip(u, 0.0, 1.0)
+        return kin.forward(kin.actuators_to_joints(A, check=False))
+
+    def terms(u):
+        P = poses(u)
+        T = T_op @ P["thumb_tip"]
+        dist, d = _surface_distance(T[:3, 3], objs, faces, probe)
+        pen = sum(max(0.0, -_link_distance(hc, ln, T_op @ P[ln], objs) - _ALLOW_M)
+                  for ln in _THUMB_LINKS)
+        pen += sum(max(0.0, c.depth - _ALLOW_M)
+                   for c in hc.check({n: P[n] for n in hc.links}, pairs=pairs))
+        cos = float(T[:3, 0] @ d) if d is not None and dist > 0 else -1.0
+        return dist, cos, pen
+
+    def residual(u, w_pen):
+        dist, cos, pen = terms(u)
+        return np.array([(dist - standoff_mm * 1e-3) / 2e-3, _NORMAL_W * (1.0 - cos),
+                         w_pen * pen])
+
+    def judge(u):
+        dist, cos, pen = terms(u)
+        return float(np.sum(residual(u, 0.0) ** 2)), pen, u, dist, cos
+
+    u_post = np.clip((base[_IDX] - lo) / span, 0.0, 1.0)
+    cands = []
+    for u0 in [u_post] + [rng.random(4) for _ in range(n_starts)]:
+        u = least_squares(residual, u0, bounds=(0.0, 1.0), diff_step=1e-4, max_nfev=200,
+                          args=(0.0,)).x
+        cands.append(judge(u))
+    for c in sorted(cands, key=lambda c: c[0])[:2 * _N_REPAIR]:
+        if c[1] > 0:
+            u = least_squares(residual, c[2], bounds=(0.0, 1.0), diff_step=1e-4,
+                              max_nfev=200, args=(_PEN_W,)).x
+            cands.append(judge(u))
+    free = [c for c in cands if c[1] <= 0]
+    _, pen, u, dist, cos = (min(free, key=lambda c: c[0]) if free else
+                            min(cands, key=lambda c: (c[1], c[0])))
+    grasp = {n: round(float(np.degrees(v)), 2)
+             for n, v in zip(THUMB_ACTS, lo + span * np.clip(u, 0, 1), strict=True)}
+    out = copy.deepcopy(data)
+    for i, kf in enumerate(out["keyframes"]):
+        vals = {}
+        for n in THUMB_ACTS:
+            v = grasp[n]
+            if n != "thumb_abd" and i < gi:
+                v -= open_deg
+            elif n != "thumb_abd" and i >= si:
+                v += squeeze_deg
+            vals[n] = round(float(np.clip(v, *lim[n])), 2)
+        kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
+                                  if k not in THUMB_ACTS}, **vals}
+    fit = SeatFit(round(dist * 1e3, 2),
+                  round(float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))), 1),
+                  round(pen * 1e3, 2), grasp)
+    return out, fit

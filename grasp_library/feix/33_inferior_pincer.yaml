@@ -1,22 +1,34 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
-# Feix #33 Inferior Pincer: first-guess posture (kinematic contact search, not yet
-# tuned in simulation). Frames and units: grasp_library/README.md.
+# Feix #33 Inferior Pincer: pad grasp planned by `dexgrasp plan pad` on a 20 mm sphere,
+# approach cleared by `dexgrasp plan approach --retreat`. Frames and units: grasp_library/README.md.
 feix: {id: 33, name: Inferior Pincer, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
-object: prim_bead_6
+object: prim_sphere_20
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-18.2, -54.5, -130.3]
+  position_mm: [-17.67, -56.7, -123.02]
   rpy_deg: [6.2, -40.4, -99.6]
 approach:
-  offset_mm: [-40, 0, 0]
+  offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 2, index_mcp: 8, index_pip: 18, middle_mcp: 110, middle_pip: 85, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 7.1, index_mcp: 23.5, index_pip: 52.9}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 11.1, index_mcp: 27.5, index_pip: 56.9}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -51.5, index_mcp: 0.0, index_pip: 38.81, middle_abd: 0.0, middle_mcp: 28.24, middle_pip: 20.95, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.13, thumb_mcp: 0.02, thumb_ip: 0.08, index_abd: -51.5, index_mcp: 1.16, index_pip: 63.81, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 12.13, thumb_mcp: 12.02, thumb_ip: 12.08, index_abd: -51.5, index_mcp: 13.16, index_pip: 75.81, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
 notes: >-
-  Inferior pincer: a 6 mm bead between the thumb pad and the pad of a less curled index
-  finger (pads rather than tips); other fingers curled away. Kinematic search: links within
-  1 mm of the object at the grasp keyframe: index_distal, index_middle, thumb_distal.
+  Feix #33 Inferior Pincer: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic, python-
+  fcl): pads {'thumb': 0.99, 'index': 0.99} mm from the object's surface (target 1), pad normals
+  {'thumb': 12.2, 'index': 24.5} deg off the direction to it, worst penetration 0.26 mm,
+  opposition gap 0.273, the other fingers curled; pregrasp opened 25 deg, approach offset [-40,
+  0, 0] mm (least sweep clearance -0.4 mm), squeeze 12 deg past the grasp. Approach cleared by
+  `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest -0.8 mm before, +1.6 mm after):
+  opened the pregrasp middle x0.24; moved the grasp pose 1.0 mm back along the approach. The
+  object is the 20 mm sphere (was the 6 mm bead, which the thumb and index tips met around and
+  let slip; the opposed-thumb library uses the same sphere). `dexgrasp library check` (protocol
+  dexgrasp): PASS, drift 7.5 mm, rotation 14.9 deg (the limit is 15), epsilon 0.20, weakest
+  contact 7.8 N (thumb_distal), release shift 6.2 mm. With the palm moved 1 mm along palm +x,
+  -x, +y or -y (four `library check --spec` runs) it passes 1 of 4 (the others turn the sphere
+  16-25 deg under the pushes: the built-in thumb's pad pushes across the index pad, and the
+  sphere rolls): a pass by a thread. `plan settle` found no better staging (its round 1 lost the
+  thumb's contact).
