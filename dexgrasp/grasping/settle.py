@@ -99,8 +99,8 @@ def settle_posture(data: dict, name: str, *, kin=None, protocol="dexgrasp", roun
                 log(f"round {k}: {'PASS' if res.passed else 'FAIL'}, release shift "
                     f"{res.release_shift_mm} mm, drift {res.drift_mm} mm"
                     + (f" ({res.reasons[0][:120]})" if res.reasons else ""))
-            if res.settled_hand_pose is None or not res.contact_links:
-                break               # the object was not held: nowhere to re-stage
+            if k == rounds or res.settled_hand_pose is None or not res.contact_links:
+                break               # the last round, or the object was not held: nowhere to go
             cur = copy.deepcopy(cur)
             cur["hand_pose"] = dict(res.settled_hand_pose)
             # the digits open their pregrasp where the moved approach would run into the

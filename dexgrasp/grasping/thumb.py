@@ -2,7 +2,7 @@
 
 A posture commands the thumb's four actuators (``thumb_abd``, ``thumb_cmc``, ``thumb_mcp``,
 ``thumb_ip``). What those commands *mean* depends on the hand description: change the thumb's
-mount or its CMC axis and the same numbers put the pad somewhere else. Two kinematic tools
+mount or its CMC axis and the same numbers put the pad somewhere else. Three kinematic tools
 re-solve a posture (pure kinematics, python-fcl for collisions; the result is a raw posture
 mapping in file units that validates like any library file and is then judged in simulation):
 
@@ -29,6 +29,11 @@ mapping in file units that validates like any library file and is then judged in
   same way lose to pads that squeeze it. The pregrasp opens the contact digits' flexion, more
   (x1.8, x2.6) and along other approach directions until the approach and the closing sweep
   clear the object; the squeeze closes past the grasp.
+
+- :func:`seat_thumb` closes the thumb alone onto the object where the rest of the posture
+  holds it (palm pose, object and fingers kept): its pad ``standoff_mm`` outside the surface,
+  facing it, no thumb link in the object or the hand; the thumb of a stick, lateral or wrap
+  grasp, which the other two cannot give.
 
 Frames: palm frame for hand quantities, object frame for the object (``hand_pose`` gives the
 palm in the object frame); actuator values in degrees in files, radians inside.
