@@ -89,3 +89,20 @@ def test_settle_has_nowhere_to_restage_an_open_hand(tmp_path):
     assert row["rounds"][0]["passed"] is False
     assert f.read_text() == before
     assert main(["plan", "settle", str(tmp_path / "missing.yaml")]) == 2
+
+
+def test_settle_restages_a_pinch_the_sphere_moved_in_and_keeps_the_steadier_pass(variant):
+    """The opposed-thumb #33 as `plan pad` planned it on the 20 mm sphere (before `plan
+    settle`, tests/data): it passes, but the sphere moves 7.4 mm in the hand when the fixture
+    lets go. Staged where it settled (one round), it passes again with the sphere moving less
+    than half as far, so that round is kept; its hand pose is round 0's settled pose."""
+    from dexgrasp.grasping.settle import settle_posture
+    f = ROOT / "tests" / "data" / "inferior_pincer_planned_2026-12-18" / "33_inferior_pincer.yaml"
+    data = yaml.safe_load(f.read_text())
+    res = settle_posture(data, f.name, kin=variant, rounds=1)
+    r0, r1 = res.rounds
+    assert r0.passed and r1.passed, (r0.reasons, r1.reasons)
+    assert r1.release_shift_mm < 0.5 * r0.release_shift_mm, (r0, r1)
+    assert res.best == 1 and res.data["hand_pose"] == r1.hand_pose
+    assert res.data["keyframes"][1:] == data["keyframes"][1:]     # grasp and squeeze kept
+    assert res.moved_mm > 1.0
