@@ -249,45 +249,20 @@ def plan_settle(files, protocol, rounds, dst_spec, write, as_json):
     judged by the full protocol; the round that passes with the least release shift is kept,
     or none when none beats the posture as it was. Reports every round's pass, release shift
     and drift [mm]. See dexgrasp.grasping.settle."""
-    from pathlib import Path
-
-    import yaml
-
-    from dexgrasp.grasping.plan import _header, dump_posture_text
     from dexgrasp.grasping.settle import settle_posture
-    from dexgrasp.library.posture import load_posture
-    for f in files:
-        load_posture(f)
-    kin = _kin(dst_spec) if dst_spec else None
-    rows = []
-    for f in files:
-        text = Path(f).read_text()
-        data = yaml.safe_load(text)
-        res = settle_posture(data, Path(f).name, kin=kin, protocol=protocol, rounds=rounds,
-                             header=_header(text),
-                             log=None if as_json else (lambda m, f=f: click.echo(f"{f}: {m}")))
-        rows.append({"file": f, **res.to_dict()})
-        write_f = write and res.best > 0
-        if write_f:
-            b = res.rounds[res.best]
-            new = dict(res.data)
-            new["notes"] = (str(data.get("notes", "")).rstrip() + (
-                f" Re-staged by `dexgrasp plan settle` (protocol {protocol}, round {res.best}): "
-                f"the hand pose moved {res.moved_mm:.1f} mm and turned {res.turned_deg:.1f} deg "
-                f"to where the grasp settled; release shift {res.rounds[0].release_shift_mm} mm "
-                f"before, {b.release_shift_mm} mm after.")).strip()
-            Path(f).write_text(dump_posture_text(new, _header(text)))
-            load_posture(f)
-        if not as_json:
-            b = res.rounds[res.best]
-            click.echo(f"{f}: " + ("kept as it was" if res.best == 0 else
-                                   f"round {res.best}: moved {res.moved_mm:.1f} mm, turned "
-                                   f"{res.turned_deg:.1f} deg, "
-                                   f"{'PASS' if b.passed else 'FAIL'}, release shift "
-                                   f"{b.release_shift_mm} mm") +
-                       ("  (written)" if write_f else ""))
-    if as_json:
-        click.echo(json.dumps(rows, indent=2, default=str))
+
+    def text(res):
+        b = res.rounds[res.best]
+        return ("kept as it was" if res.best == 0 else
+                f"round {res.best}: moved {res.moved_mm:.1f} mm, turned {res.turned_deg:.1f} "
+                f"deg, PASS, release shift {b.release_shift_mm} mm")
+
+    def solve(data, dst, hc):
+        res = settle_posture(data, kin=dst, hc=hc, protocol=protocol, rounds=rounds,
+                             log=None if as_json else (lambda m: click.echo(f"  {m}")))
+        return res.data, res
+
+    _resolve_files(files, dst_spec, write, as_json, solve, lambda res: res.to_dict(), text)
 
 
 @plan_group.command("approach")

@@ -11,10 +11,11 @@ import yaml
 from click.testing import CliRunner
 
 from dexgrasp.cli import cli
-from dexgrasp.grasping.check import _hand_pose_of, _rot_deg
+from dexgrasp.grasping.check import _rot_deg
 from dexgrasp.grasping.plan import effective_actuators, last_stage
 from dexgrasp.grasping.thumb import THUMB_ACTS, seat_thumb
 from dexgrasp.kinematics.chain import transform
+from dexgrasp.library.posture import hand_pose_mapping, hand_pose_matrix
 
 ROOT = Path(__file__).parents[1]
 VARIANT = ROOT / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml"
@@ -29,16 +30,16 @@ def variant():
     return kinematics_from_config({"hand": {"spec": str(VARIANT)}})
 
 
-def test_hand_pose_of_round_trips_a_transform():
-    """settled_hand_pose's conversion: position [mm] and URDF rpy [deg] of a pose give back
-    the same pose through the loader's ``transform`` (seeded poses, pitch kept off +-90)."""
+def test_hand_pose_mapping_round_trips_a_transform():
+    """settled_hand_pose's conversion (hand_pose_mapping): position [mm] and URDF rpy [deg] of
+    a pose give back the same pose through the loader's hand_pose_matrix (seeded poses, pitch
+    kept off +-90)."""
     rng = np.random.default_rng(3)
     for _ in range(50):
         p = rng.uniform(-0.2, 0.2, 3)
         rpy = rng.uniform([-np.pi, -1.4, -np.pi], [np.pi, 1.4, np.pi])
         T = transform(p, rpy)
-        hp = _hand_pose_of(T)
-        T2 = transform(np.array(hp["position_mm"]) * 1e-3, np.radians(hp["rpy_deg"]))
+        T2 = hand_pose_matrix(hand_pose_mapping(T))
         assert np.allclose(T2[:3, 3], T[:3, 3], atol=1e-5)      # file keeps 0.01 mm
         assert _rot_deg(T[:3, :3], T2[:3, :3]) < 0.02           # and 0.01 deg
 
@@ -99,7 +100,7 @@ def test_settle_restages_a_pinch_the_sphere_moved_in_and_keeps_the_steadier_pass
     from dexgrasp.grasping.settle import settle_posture
     f = ROOT / "tests" / "data" / "inferior_pincer_planned_2026-12-18" / "33_inferior_pincer.yaml"
     data = yaml.safe_load(f.read_text())
-    res = settle_posture(data, f.name, kin=variant, rounds=1)
+    res = settle_posture(data, kin=variant, rounds=1)
     r0, r1 = res.rounds
     assert r0.passed and r1.passed, (r0.reasons, r1.reasons)
     assert r1.release_shift_mm < 0.5 * r0.release_shift_mm, (r0, r1)

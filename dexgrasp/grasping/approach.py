@@ -190,11 +190,10 @@ def _digit(link: str) -> str:
 
 def _pose_T(data) -> tuple[np.ndarray, np.ndarray]:
     """``(T_object_palm, approach offset [m] in the palm frame)`` of a raw posture mapping."""
-    from dexgrasp.kinematics.chain import transform
-    from dexgrasp.library.posture import POSTURE_SCHEMA, apply_defaults
+    from dexgrasp.library.posture import POSTURE_SCHEMA, apply_defaults, hand_pose_matrix
     d = apply_defaults(copy.deepcopy(data), POSTURE_SCHEMA)
     hp = d["hand_pose"]
-    T = transform(np.asarray(hp["position_mm"], float) * 1e-3, np.radians(hp["rpy_deg"]))
+    T = hand_pose_matrix(hp)
     return T, np.asarray(d["approach"]["offset_mm"], float) * 1e-3
 
 

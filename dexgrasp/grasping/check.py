@@ -111,14 +111,6 @@ def planned_object_in_palm(posture) -> np.ndarray:
     return np.linalg.inv(posture.hand_pose_T_object_palm)
 
 
-def _hand_pose_of(T_object_palm) -> dict:
-    """A posture's ``hand_pose`` mapping (mm, URDF roll-pitch-yaw in deg) of a 4x4 pose."""
-    from dexgrasp.hand.urdf import matrix_to_rpy
-    return {"position_mm": [round(float(v) * 1e3, 2) for v in T_object_palm[:3, 3]],
-            "rpy_deg": [round(float(np.degrees(v)), 2)
-                        for v in matrix_to_rpy(T_object_palm[:3, :3])]}
-
-
 def _object_in_palm(r, body) -> np.ndarray:
     from dexgrasp.sim.pybullet_hand import palm_pose, pose_to_matrix
     pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=r.cid)
@@ -318,7 +310,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             res.reasons.append(f"settle: {tr.reason}")
             return (res, r) if keep_open else res
         T_settled = _object_in_palm(r, body)
-        res.settled_hand_pose = _hand_pose_of(np.linalg.inv(T_settled))
+        from dexgrasp.library.posture import hand_pose_mapping
+        res.settled_hand_pose = hand_pose_mapping(np.linalg.inv(T_settled))
         if T_release is not None:
             res.release_shift_mm = round(float(np.linalg.norm(
                 T_settled[:3, 3] - T_release[:3, 3])) * 1e3, 3)

@@ -301,7 +301,7 @@ def _centring_mm(data, cand, kin=None) -> np.ndarray:
     """The palm shift [mm, palm frame] that puts the object's origin at the centroid of the
     fingertip pads (``{digit}_tip``) of the digits in ``expected_contacts``, at the grasp
     keyframe with ``cand``'s abduction and thumb changes (pinch-point placement)."""
-    from dexgrasp.kinematics.chain import transform
+    from dexgrasp.library.posture import hand_pose_matrix
     tmp = apply_candidate(data, replace(cand, centre=False, offset_mm=(0.0, 0.0, 0.0),
                                         squeeze_deg=None))
     g = effective_actuators(tmp["keyframes"])[last_stage(tmp["keyframes"], "grasp")]
@@ -311,10 +311,7 @@ def _centring_mm(data, cand, kin=None) -> np.ndarray:
     if not digits:
         return np.zeros(3)
     m = np.mean([fk[f"{d}_tip"][:3, 3] for d in digits], axis=0)
-    hp = data["hand_pose"]
-    T = transform(np.asarray(hp["position_mm"], float) * 1e-3, np.radians(hp.get("rpy_deg",
-                                                                              [0, 0, 0])))
-    c = np.linalg.inv(T)[:3, 3]          # the object's origin in the palm frame [m]
+    c = np.linalg.inv(hand_pose_matrix(data["hand_pose"]))[:3, 3]   # object origin, palm [m]
     return (c - m) * 1e3
 
 

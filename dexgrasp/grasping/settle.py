@@ -65,36 +65,34 @@ def _key(r: SettleRound):
             np.inf if r.drift_mm is None else r.drift_mm)
 
 
-def _pose_T(hp):
-    from dexgrasp.kinematics.chain import transform
-    return transform(np.asarray(hp["position_mm"], float) * 1e-3,
-                     np.radians(hp.get("rpy_deg", [0.0, 0.0, 0.0])))
-
-
-def settle_posture(data: dict, name: str, *, kin=None, protocol="dexgrasp", rounds: int = 2,
-                   header: list[str] | None = None, log=None) -> SettleResult:
-    """Re-stage the posture mapping ``data`` (file units; ``name`` its file name, which the
-    loader checks against its Feix type) where its grasp settles, for up to ``rounds`` rounds
-    (module docstring). ``kin``: the hand (default: the built-in one)."""
+def settle_posture(data: dict, *, kin=None, hc=None, protocol="dexgrasp", rounds: int = 2,
+                   log=None) -> SettleResult:
+    """Re-stage the posture mapping ``data`` (file units, a valid posture) where its grasp
+    settles, for up to ``rounds`` rounds (module docstring); ``log(line)`` hears each round.
+    ``kin``: the hand (default: the built-in one), ``hc`` its collision model. The result's
+    ``data`` is the kept round's posture, its notes saying how it was re-staged (``data``
+    itself, unchanged, when no round is kept)."""
     from dexgrasp.grasping.approach import clear_approach
     from dexgrasp.grasping.check import _hand_collision, _rot_deg, check_posture
     from dexgrasp.grasping.plan import dump_posture_text
     from dexgrasp.kinematics import HandKinematics
-    from dexgrasp.library.posture import load_posture
+    from dexgrasp.library.feix import feix_grasp
+    from dexgrasp.library.posture import hand_pose_matrix, load_posture
     kin = kin or HandKinematics.default()
-    hc = _hand_collision(kin.spec)
+    hc = hc or _hand_collision(kin.spec)
     out: list[SettleRound] = []
     datas = []
     cur = copy.deepcopy(data)
     with tempfile.TemporaryDirectory(prefix="dexgrasp-settle-") as tmp:
-        f = Path(tmp) / name
+        # the loader checks the file name against the Feix type
+        f = Path(tmp) / f"{feix_grasp(data['feix']['id']).file_stem}.yaml"
         for k in range(rounds + 1):
-            f.write_text(dump_posture_text(cur, header))
+            f.write_text(dump_posture_text(cur))
             res = check_posture(load_posture(f), protocol, kin=kin)
             out.append(SettleRound(k, copy.deepcopy(cur["hand_pose"]), res.passed, res.drift_mm,
                                    res.release_shift_mm, res.release_rotation_deg,
                                    res.contact_margin_n, list(res.reasons)))
-            datas.append(copy.deepcopy(cur))
+            datas.append(cur)
             if log:
                 log(f"round {k}: {'PASS' if res.passed else 'FAIL'}, release shift "
                     f"{res.release_shift_mm} mm, drift {res.drift_mm} mm"
@@ -108,8 +106,15 @@ def settle_posture(data: dict, name: str, *, kin=None, protocol="dexgrasp", roun
             cur, _ = clear_approach(cur, kin=kin, hc=hc)
     ok = [i for i in range(len(out)) if out[i].passed]
     best = min(ok, key=lambda i: (_key(out[i]), i)) if ok else 0
-    T0, T1 = _pose_T(data["hand_pose"]), _pose_T(datas[best]["hand_pose"])
-    return SettleResult(out, best, datas[best],
-                        round(float(np.linalg.norm(T1[:3, 3] - T0[:3, 3])) * 1e3, 2),
-                        round(_rot_deg(T0[:3, :3], T1[:3, :3]), 2))
-
+    if best == 0:
+        return SettleResult(out, 0, data)
+    T0, T1 = hand_pose_matrix(data["hand_pose"]), hand_pose_matrix(datas[best]["hand_pose"])
+    moved = round(float(np.linalg.norm(T1[:3, 3] - T0[:3, 3])) * 1e3, 2)
+    turned = round(_rot_deg(T0[:3, :3], T1[:3, :3]), 2)
+    new = datas[best]
+    new["notes"] = (str(data.get("notes", "")).rstrip() + (
+        f" Re-staged by `dexgrasp plan settle` (protocol {protocol}, round {best}): the hand "
+        f"pose moved {moved:.1f} mm and turned {turned:.1f} deg to where the grasp settled; "
+        f"release shift {out[0].release_shift_mm} mm before, {out[best].release_shift_mm} mm "
+        f"after.")).strip()
+    return SettleResult(out, best, new, moved, turned)

@@ -353,15 +353,31 @@ def _setup(data, kin, hc, seed):
     [deg], the indices of the last grasp and squeeze keyframes, and ``T_object_palm``."""
     from dexgrasp.grasping.check import _hand_collision
     from dexgrasp.grasping.plan import effective_actuators, last_stage
-    from dexgrasp.kinematics.chain import transform
-    from dexgrasp.library.posture import actuator_limits_deg
+    from dexgrasp.library.posture import actuator_limits_deg, hand_pose_matrix
     kfs = data["keyframes"]
-    hp = data["hand_pose"]
-    T_op = transform(np.asarray(hp["position_mm"], float) * 1e-3,
-                     np.radians(hp.get("rpy_deg", [0, 0, 0])))
     return (hc or _hand_collision(kin.spec), actuator_limits_deg(),
             np.random.default_rng(seed), effective_actuators(kfs),
-            last_stage(kfs, "grasp"), last_stage(kfs, "squeeze"), T_op)
+            last_stage(kfs, "grasp"), last_stage(kfs, "squeeze"),
+            hand_pose_matrix(data["hand_pose"]))
+
+
+def _write_stages(out: dict, grasp: dict, flex, gi: int, si: int, open_deg: float,
+                  squeeze_deg: float, lim: dict, extra: dict | None = None) -> None:
+    """Write the solved grasp actuators ``grasp`` [deg] into every keyframe of ``out``: the
+    ``flex`` ones opened by ``open_deg`` before the grasp keyframe ``gi`` and closed by
+    ``squeeze_deg`` from the squeeze keyframe ``si`` on (each within ``lim``); ``extra``
+    [deg] as it is into every keyframe."""
+    for i, kf in enumerate(out["keyframes"]):
+        vals = {}
+        for n, v in grasp.items():
+            if n in flex and i < gi:
+                v = v - open_deg
+            elif n in flex and i >= si:
+                v = v + squeeze_deg
+            vals[n] = round(float(np.clip(v, *lim[n])), 2)
+        vals.update(extra or {})
+        kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
+                                  if k not in vals}, **vals}
 
 
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
@@ -549,18 +565,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         out["hand_pose"] = {"position_mm": [round(float(v) * 1e3, 2) for v in T_new[:3, 3]],
                             "rpy_deg": list(hp.get("rpy_deg", [0.0, 0.0, 0.0]))}
         out.setdefault("approach", {})["offset_mm"] = [float(v) for v in offset_mm]
-        for i, kf in enumerate(out["keyframes"]):
-            vals = {}
-            for n in names:
-                v = grasp[n]
-                if n in flex and i < gi:
-                    v = v - open_by
-                elif n in flex and i >= si:
-                    v = v + squeeze_deg
-                vals[n] = round(float(np.clip(v, *lim[n])), 2)
-            vals.update(rest)
-            kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
-                                      if k not in vals}, **vals}
+        _write_stages(out, grasp, flex, gi, si, open_by, squeeze_deg, lim, rest)
         return out
 
     def sweep_clearance(d) -> float:
@@ -690,17 +695,7 @@ def seat_thumb(data: dict, kin, hc=None, *, standoff_mm: float = 1.0, open_deg: 
     grasp = {n: round(float(np.degrees(v)), 2)
              for n, v in zip(THUMB_ACTS, lo + span * np.clip(u, 0, 1), strict=True)}
     out = copy.deepcopy(data)
-    for i, kf in enumerate(out["keyframes"]):
-        vals = {}
-        for n in THUMB_ACTS:
-            v = grasp[n]
-            if n != "thumb_abd" and i < gi:
-                v -= open_deg
-            elif n != "thumb_abd" and i >= si:
-                v += squeeze_deg
-            vals[n] = round(float(np.clip(v, *lim[n])), 2)
-        kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
-                                  if k not in THUMB_ACTS}, **vals}
+    _write_stages(out, grasp, _FLEXION["thumb"], gi, si, open_deg, squeeze_deg, lim)
     fit = SeatFit(round(dist * 1e3, 2),
                   round(float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))), 1),
                   round(pen * 1e3, 2), grasp)

@@ -48,7 +48,8 @@ from dexgrasp.yamlio import Located, load_yaml
 __all__ = ["STAGES", "REQUIRED_STAGES", "SCHEMA_COMMENT", "POSTURE_SCHEMA", "LibraryError",
            "PostureKeyframe", "ContactGroup", "digit_of", "Posture", "library_dir",
            "actuator_limits_deg", "posture_files", "validate_file", "validate_paths",
-           "load_posture", "load_library", "find_posture"]
+           "load_posture", "load_library", "find_posture", "hand_pose_matrix",
+           "hand_pose_mapping"]
 
 _LIMIT_TOL_DEG = 1e-6  # slack on the actuator-range check [deg] (round-off of rad <-> deg)
 
@@ -175,6 +176,22 @@ class Posture:
             "notes": self.notes}
 
 
+def hand_pose_matrix(hp: dict) -> np.ndarray:
+    """``T_object_palm`` (4x4, metres) of a file's ``hand_pose`` mapping (``position_mm``,
+    URDF roll-pitch-yaw ``rpy_deg``, zero when absent)."""
+    return transform(np.asarray(hp["position_mm"], float) * 1e-3,
+                     np.radians(hp.get("rpy_deg", [0.0, 0.0, 0.0])))
+
+
+def hand_pose_mapping(T_object_palm) -> dict:
+    """The file's ``hand_pose`` mapping of a 4x4 ``T_object_palm`` (mm and deg, the file's
+    0.01 resolution): the inverse of :func:`hand_pose_matrix`."""
+    from dexgrasp.hand.urdf import matrix_to_rpy
+    T = np.asarray(T_object_palm, float)
+    return {"position_mm": [round(float(v) * 1e3, 2) for v in T[:3, 3]],
+            "rpy_deg": [round(float(np.degrees(v)), 2) for v in matrix_to_rpy(T[:3, :3])]}
+
+
 def library_dir() -> Path:
     """The repository's ``grasp_library/feix`` folder."""
     return Path(__file__).resolve().parents[2] / "grasp_library" / "feix"
@@ -239,8 +256,7 @@ def _build(loc: Located, grasp: FeixGrasp) -> Posture:
         kfs.append(PostureKeyframe(kf["stage"], float(kf["duration_s"]), t, _readonly(a)))
     return Posture(
         path=Path(loc.file), feix=grasp, object=data["object"],
-        hand_pose_T_object_palm=_readonly(transform(np.array(hp["position_mm"]) * 1e-3,
-                                                    np.radians(hp["rpy_deg"]))),
+        hand_pose_T_object_palm=_readonly(hand_pose_matrix(hp)),
         approach_offset=_readonly(np.array(ap["offset_mm"]) * 1e-3),
         approach_duration_s=float(ap["duration_s"]), keyframes=tuple(kfs),
         expected_contacts=tuple(ContactGroup(g["vf"], tuple(g["links"]), g.get("min", 1),
