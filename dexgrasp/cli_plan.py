@@ -221,7 +221,9 @@ def plan_pad(files, dst_spec, seed, write, as_json):
     the pads can push against each other to a zero net force, 1 when they all push the same
     way). The search starts from the hand's best pad-to-pad pinches at the object's size
     (`dexgrasp hand opposition`), the other fingers open or curled as those have them, and
-    from seeded random starts. See dexgrasp.grasping.thumb."""
+    from seeded random starts. A digit whose expected-contact group says `region: tip` is
+    planned on its fingertip instead (its tip dome on the object, the squeeze driving the
+    tip into it). See dexgrasp.grasping.thumb."""
     from dexgrasp.grasping.thumb import synthesize_pad_grasp
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed),

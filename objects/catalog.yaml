@@ -178,7 +178,7 @@ objects:
     fill_fraction: 0.30
     source: "Feix taxonomy test object (3-finger sphere and tripod, ~30 mm); 3D-printed; mass = volume x PLA density x fill"
     source_kind: derived
-    feix: [14, 28]
+    feix: [14, 26, 27, 28]
 
   - name: prim_sphere_20
     category: taxonomy_primitive
@@ -191,7 +191,7 @@ objects:
     fill_fraction: 0.60
     source: "Feix taxonomy test object (tripod and quadpod, ~20 mm); 3D-printed; mass = volume x PLA density x fill"
     source_kind: derived
-    feix: [14, 27]
+    feix: [14, 24, 27, 33]
 
   - name: prim_bead_6
     category: taxonomy_primitive

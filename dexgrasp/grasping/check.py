@@ -51,6 +51,7 @@ class PostureResult:
     penetration_mm: float | None = None
     self_collisions: list = field(default_factory=list)
     contact_links: dict[str, float] = field(default_factory=dict)
+    tip_contact_links: dict[str, float] = field(default_factory=dict)  # [N], distal links' tips
     epsilon: float | None = None
     gws_volume: float | None = None
     per_direction: dict = field(default_factory=dict)
@@ -128,6 +129,28 @@ def _contacts(r, body):
         pts.append(c[6])                    # on the object
         nrm.append(-np.asarray(c[7]))       # contactNormalOnB points B -> A; into the object
     return links, np.array(pts).reshape(-1, 3), np.array(nrm).reshape(-1, 3)
+
+
+def _tip_forces(r, body, spec) -> dict[str, float]:
+    """Normal force [N] each distal link presses ``body`` with its fingertip (contacts whose
+    point on the hand lies in :func:`dexgrasp.hand.geometry.in_tip_region` of the link)."""
+    from dexgrasp.hand.geometry import in_tip_region
+    from dexgrasp.sim.pybullet_hand import pose_to_matrix
+    names = {v: k for k, v in r.hand.link_index.items()}
+    out: dict[str, float] = {}
+    frames: dict[int, np.ndarray] = {}
+    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+        name = names.get(c[3], "")
+        if c[9] <= 0 or not name.endswith("_distal"):
+            continue
+        if c[3] not in frames:
+            st = p.getLinkState(r.hand.body_id, c[3], computeForwardKinematics=True,
+                                physicsClientId=r.cid)
+            frames[c[3]] = np.linalg.inv(pose_to_matrix(st[4], st[5]))
+        p_link = frames[c[3]][:3, :3] @ np.asarray(c[5]) + frames[c[3]][:3, 3]
+        if in_tip_region(spec, name.split("_")[0], p_link):
+            out[name] = out.get(name, 0.0) + c[9]
+    return out
 
 
 def _net_force_palm(r, body) -> np.ndarray:
@@ -319,8 +342,10 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         res.max_current_a = float(np.abs(tr["current_a"]).max())
         links, pts, nrm = _contacts(r, body)
         res.contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
+        tips = _tip_forces(r, body, kin.spec)
+        res.tip_contact_links = {k: round(v, 4) for k, v in sorted(tips.items())}
         if posture.expected_contacts:
-            res.contact_margin_n = round(min(vf.margin_n(links)
+            res.contact_margin_n = round(min(vf.margin_n(links, tips)
                                              for vf in posture.expected_contacts), 4)
         res.epsilon, res.gws_volume = _quality(pts, nrm, cfg.friction, _object_com(r, body))
         res.penetration_mm, res.self_collisions = _penetration_mm(r, posture.object, body)
@@ -332,9 +357,10 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
                                                                res.self_collisions))
         failed_before_contacts = bool(res.reasons)
         touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
+        tip_touching = {ln for ln, f in tips.items() if f > CONTACT_FORCE_N}
         if proto.check_contacts:
             for vf in posture.expected_contacts:
-                why = vf.unmet(touching)
+                why = vf.unmet(touching, tip_touching)
                 if why:
                     res.reasons.append(why)
         if proto.fail_fast and (failed_before_contacts or (res.reasons and not touching)):

@@ -331,7 +331,8 @@ def score(res, groups=()) -> float:
     s = 100.0 * sum(bool(d["held"]) for d in res.per_direction.values()) - approach
     for g in groups:   # pressing at the end of the squeeze (object still fixed) ...
         s += 30.0 * _met(g, res.squeeze_contact_links)
-        s += 20.0 * _met(g, res.contact_links)   # ... and still touching after release
+        s += 20.0 * _met(g, res.tip_contact_links if g.region == "tip"
+                         else res.contact_links)   # ... and still touching after release
     s -= min(60.0, 0.5 * (res.hand_self_contact_n or 0.0))
     s -= 60.0 * any(r.startswith("penetration") for r in res.reasons)
     s -= 60.0 * any(r.startswith("self-collision") for r in res.reasons)
@@ -397,9 +398,10 @@ def _short_digits(ev, cand) -> tuple[str, ...]:
         return ()
     from dexgrasp.library.posture import actuator_limits_deg, digit_of
     touching = {ln for ln, f in res.contact_links.items() if f > 1e-3}
+    tips = {ln for ln, f in res.tip_contact_links.items() if f > 1e-3}
     out = set()
     for g in ev.groups:
-        if g.unmet(touching):
+        if g.unmet(touching, tips):
             out |= {digit_of(ln) for ln in g.links} - {digit_of(ln) for ln in touching}
     # a digit already closed to its limits at the squeeze cannot reach further
     lim = actuator_limits_deg()

@@ -28,7 +28,11 @@ mapping in file units that validates like any library file and is then judged in
   collision-free solutions the pick also weighs the gap, so pads that all push the object the
   same way lose to pads that squeeze it. The pregrasp opens the contact digits' flexion, more
   (x1.8, x2.6) and along other approach directions until the approach and the closing sweep
-  clear the object; the squeeze closes past the grasp.
+  clear the object; the squeeze closes past the grasp. A digit whose expected contact is
+  its fingertip (a ``region: tip`` group) is planned on its tip dome instead of its pad: the
+  dome 1 mm off the object, the point where it faces the object at least
+  ``TIP_PLAN_ELEVATION_DEG`` up the dome, and its squeeze and opening along the least-squares
+  flexion that moves the dome straight into the object (:func:`_tip_closing`).
 
 - :func:`seat_thumb` closes the thumb alone onto the object where the rest of the posture
   holds it (palm pose, object and fingers kept): its pad ``standoff_mm`` outside the surface,
@@ -58,6 +62,10 @@ _THUMB_LINKS = ("thumb_metacarpal", "thumb_proximal", "thumb_distal")
 _FD = 1e-6
 _PEN_W = 300.0           # residual per metre of penetration beyond the allowance
 _ALLOW_M = 0.5e-3        # penetration let through (PyBullet margins; the validator allows 1 mm)
+#: [deg] how far up its tip dome a fingertip contact must at least be planned (``region:
+#: tip`` groups): the fingertip region starts at ``TIP_REGION_ELEVATION_DEG`` (30 deg); 15 deg
+#: spare keep a contact that shifts a little on the dome in it
+TIP_PLAN_ELEVATION_DEG = 45.0
 _N_STARTS = 6
 _N_REPAIR = 3
 
@@ -206,6 +214,9 @@ _FLEXION = {"thumb": THUMB_ACTS[1:],
             **{f: (f"{f}_mcp", f"{f}_pip") for f in ("index", "middle", "ring", "little")}}
 _POS_SCALE_M = 0.05      # the object's position enters the search in units of 5 cm
 _NORMAL_W = 3.0          # residual weight of (1 - cos) of a pad normal, against 2 mm of distance
+#: residual weight of a fingertip contact's shortfall below ``TIP_PLAN_ELEVATION_DEG`` (in
+#: sine of the elevation; 0.1 below weighs as 2 mm of distance)
+_TIP_W = 10.0
 #: weight of the opposition gap (_opposition), against 2 mm of pad distance, in the cost that
 #: picks among the solutions and in the residual of the opposition refinement: the best
 #: collision-free solutions whose gap exceeds _GAP_OK are solved again with the gap in the
@@ -362,22 +373,60 @@ def _setup(data, kin, hc, seed):
 
 
 def _write_stages(out: dict, grasp: dict, flex, gi: int, si: int, open_deg: float,
-                  squeeze_deg: float, lim: dict, extra: dict | None = None) -> None:
+                  squeeze_deg: float, lim: dict, extra: dict | None = None,
+                  closing: dict | None = None) -> None:
     """Write the solved grasp actuators ``grasp`` [deg] into every keyframe of ``out``: the
     ``flex`` ones opened by ``open_deg`` before the grasp keyframe ``gi`` and closed by
-    ``squeeze_deg`` from the squeeze keyframe ``si`` on (each within ``lim``); ``extra``
-    [deg] as it is into every keyframe."""
+    ``squeeze_deg`` from the squeeze keyframe ``si`` on (each within ``lim``; ``closing``:
+    per actuator, the share of those angles it moves, 1 when not named); ``extra`` [deg] as
+    it is into every keyframe."""
+    closing = closing or {}
     for i, kf in enumerate(out["keyframes"]):
         vals = {}
         for n, v in grasp.items():
             if n in flex and i < gi:
-                v = v - open_deg
+                v = v - open_deg * closing.get(n, 1.0)
             elif n in flex and i >= si:
-                v = v + squeeze_deg
+                v = v + squeeze_deg * closing.get(n, 1.0)
             vals[n] = round(float(np.clip(v, *lim[n])), 2)
         vals.update(extra or {})
         kf["actuators_deg"] = {**{k: v for k, v in kf["actuators_deg"].items()
                                   if k not in vals}, **vals}
+
+
+def _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po) -> dict:
+    """Per flexion actuator of each fingertip digit, the share of the squeeze (and of the
+    pregrasp opening, reversed) it moves so that the digit's tip dome moves as straight into
+    the object as its flexion can, along the direction to its nearest point (least squares,
+    from the finite-difference Jacobian of the dome's centre; the largest share 1). Flexing
+    every joint alike, as for a pad, sweeps a fingertip along the object or curls it off it.
+    The abduction is left out: a tip that meets the object across its digit's flexion plane
+    (the thumb's, in this hand's tip pinch) then holds still while the other tip presses the
+    object onto it; squeezing with the thumb's abduction servo as well lost the 20 mm sphere
+    in every tip pinch tried (`grasp_library/README.md`, "A ninth pass")."""
+    out = {}
+    dirs = {d: u for d, (_, u, _, _) in zip(digits, tm, strict=True)}
+    for d in tip_digits:
+        u = dirs.get(d)
+        if u is None:
+            continue
+        c, _ = dome[d]
+        names = _FLEXION[d]
+        cols = [ACTUATOR_NAMES.index(n) for n in names]
+
+        def centre(Av, d=d, c=c):
+            T = kin.forward(kin.actuators_to_joints(Av, check=False))[f"{d}_distal"]
+            return T[:3, :3] @ c + T[:3, 3]
+        c0, J = centre(A), np.zeros((3, len(cols)))
+        for k, i in enumerate(cols):
+            Ah = A.copy()
+            Ah[i] += 1e-4
+            J[:, k] = (centre(Ah) - c0) / 1e-4
+        da = np.linalg.pinv(J) @ (R_po @ u)
+        if np.max(np.abs(da)) > 0:
+            out.update({n: round(float(v), 3) for n, v in
+                        zip(names, da / np.max(np.abs(da)), strict=True)})
+    return out
 
 
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
@@ -425,39 +474,60 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
 
     cur = {"base": base, "others": "posture"}   # the non-contact fingers of the current solve
 
+    # digits whose expected contact is the fingertip (a ``region: tip`` group) touch with
+    # their tip dome instead of the pad (a tip pinch, not a pad pinch): the dome is a sphere
+    # (radius rt about a centre on the digit's axis, hand.geometry), so it touches the object
+    # at the point facing the object's nearest point; that point must lie up the dome
+    tip_digits = [d for d in digits if any(g.get("region") == "tip" and
+                                           any(ln.split("_")[0] == d for ln in g["links"])
+                                           for g in data["expected_contacts"])]
+    from dexgrasp.hand.geometry import tip_dome
+    dome = {d: tip_dome(kin.spec, d) for d in tip_digits}
+    sin_tip = np.sin(np.radians(TIP_PLAN_ELEVATION_DEG))
+
     def unpack(x):
         A = cur["base"].copy()
         A[idx] = lo + span * np.clip(x[:len(idx)], 0, 1)
         t = x[len(idx):] * _POS_SCALE_M
         return A, t
 
-    def pads(A, t):
+    def terms(x):
+        """Poses, object position and per contact digit (surface distance [m], direction to
+        the nearest surface point, pad normal, and for a fingertip the sine of the contact's
+        elevation up the dome) in the object frame."""
+        A, t = unpack(x)
         P = kin.forward(kin.actuators_to_joints(A, check=False))
         out = []
         for d in digits:
-            T = P[f"{d}_tip"]
-            p_obj = R_po.T @ (T[:3, 3] - t)
-            out.append((p_obj, R_po.T @ T[:3, 0]))
-        return P, out
-
-    def terms(x):
-        """Poses, object position and per contact digit (surface distance [m], direction to
-        the nearest surface point, pad normal) in the object frame."""
-        A, t = unpack(x)
-        P, pp = pads(A, t)
-        return P, t, [(*_surface_distance(p_obj, objs, faces, probe), n_obj) for p_obj, n_obj in pp]
+            if d in dome:   # the dome's centre; its surface is rt nearer the object
+                c, rt = dome[d]
+                T = P[f"{d}_distal"]
+                dist, u = _surface_distance(R_po.T @ (T[:3, :3] @ c + T[:3, 3] - t), objs,
+                                            faces, probe)
+                if u is None:
+                    out.append((dist - rt, None, R_po.T @ T[:3, 0], -1.0))
+                else:   # the contact's direction in the link frame: +z is up the dome
+                    out.append((dist - rt, u, u, float((T[:3, :3].T @ (R_po @ u))[2])))
+            else:
+                T = P[f"{d}_tip"]
+                out.append((*_surface_distance(R_po.T @ (T[:3, 3] - t), objs, faces, probe),
+                            R_po.T @ T[:3, 0], None))
+        return P, t, out
 
     def rows(tm, keep=None):
         r = []
-        for d, (dist, u, n_obj) in zip(digits, tm, strict=True):
+        for d, (dist, u, n_obj, up) in zip(digits, tm, strict=True):
             if keep is None or d in keep:
                 r.append((dist - standoff_mm * 1e-3) / 2e-3)
-                r.append(_NORMAL_W * (1.0 - (n_obj @ u if u is not None and dist > 0
-                                             else -1.0)))
+                if up is not None:   # the dome faces the object; keep the contact up it
+                    r.append(_TIP_W * max(0.0, sin_tip - up))
+                else:
+                    r.append(_NORMAL_W * (1.0 - (n_obj @ u if u is not None and dist > 0
+                                                 else -1.0)))
         return r
 
     def gap_of(tm) -> float:
-        return _opposition([u if u is not None else -n_obj for _, u, n_obj in tm])
+        return _opposition([u if u is not None else -n_obj for _, u, n_obj, _ in tm])
 
     def residual(x, w_pen=0.0, keep=None, w_opp=0.0):
         P, t, tm = terms(x)
@@ -479,9 +549,9 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
 
     def judge(x):
         P, t, tm = terms(x)
-        ds = [round(dist * 1e3, 2) for dist, _, _ in tm]
+        ds = [round(dist * 1e3, 2) for dist, _, _, _ in tm]
         ns = [round(float(np.degrees(np.arccos(np.clip(n_obj @ u, -1, 1)))), 1)
-              if u is not None else 180.0 for _, u, n_obj in tm]
+              if u is not None else 180.0 for _, u, n_obj, _ in tm]
         gap = gap_of(tm)
         cost = float(np.sum(np.square(rows(tm)))) + (_OPPOSE_W * gap) ** 2
         return cost, penetration(P, t), x, ds, ns, cur["others"], gap
@@ -549,6 +619,8 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                                          min(cands, key=lambda c: (c[1], c[0])))
     pose_others(others)
     A, t = unpack(x)
+    el = {d: round(float(np.degrees(np.arcsin(np.clip(up, -1, 1)))))
+          for d, (_, _, _, up) in zip(digits, terms(x)[2], strict=True) if up is not None}
     grasp = {n: round(float(np.degrees(A[ACTUATOR_NAMES.index(n)])), 2) for n in names}
 
     # fingers out of the grasp, open or curled as the solution has them, in every keyframe
@@ -559,13 +631,14 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     T_po[:3, :3], T_po[:3, 3] = R_po, t
     T_new = np.linalg.inv(T_po)
     flex = {a for d in digits for a in _FLEXION[d]}
+    closing = _tip_closing(kin, A, tip_digits, dome, terms(x)[2], digits, R_po)
 
     def build(open_by, offset_mm):
         out = copy.deepcopy(data)
         out["hand_pose"] = {"position_mm": [round(float(v) * 1e3, 2) for v in T_new[:3, 3]],
                             "rpy_deg": list(hp.get("rpy_deg", [0.0, 0.0, 0.0]))}
         out.setdefault("approach", {})["offset_mm"] = [float(v) for v in offset_mm]
-        _write_stages(out, grasp, flex, gi, si, open_by, squeeze_deg, lim, rest)
+        _write_stages(out, grasp, flex, gi, si, open_by, squeeze_deg, lim, rest, closing)
         return out
 
     def sweep_clearance(d) -> float:
@@ -602,9 +675,12 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
             break
     fit = PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2), round(gap, 3))
     feix = data.get("feix", {})
+    tips_how = ("; fingertip domes on the object, the contact up the dome by " + ", ".join(
+        f"{d} {v} deg" for d, v in el.items()) if el else "")
     best_d["notes"] = (
-        f"Feix #{feix.get('id')} {feix.get('name')}: pad grasp planned by `dexgrasp plan pad` "
-        f"(seed {seed}; kinematic, python-fcl): pads {dict(zip(digits, ds, strict=True))} mm "
+        f"Feix #{feix.get('id')} {feix.get('name')}: {'fingertip' if el else 'pad'} grasp "
+        f"planned by `dexgrasp plan pad` (seed {seed}; kinematic, python-fcl{tips_how}): pads "
+        f"{dict(zip(digits, ds, strict=True))} mm "
         f"from the object's surface (target {standoff_mm:g}), pad normals "
         f"{dict(zip(digits, ns, strict=True))} deg off the direction to it, worst penetration "
         f"{fit.penetration_mm:g} mm, opposition gap {fit.opposition_gap:g}"

@@ -29,7 +29,8 @@ from dexgrasp.hand.names import FINGERS, LINK_NAMES, LONG_FINGERS, digit_links
 
 __all__ = ["PHALANX_EDGE_RADIUS", "KNUCKLE_MASS", "KNUCKLE_RADIUS", "SPHERE_SUBDIVISIONS",
            "link_visual_meshes", "link_collision_meshes", "link_masses", "link_inertials",
-           "hand_dimensions", "geometry_links"]
+           "hand_dimensions", "geometry_links", "TIP_REGION_ELEVATION_DEG", "fingertip_contact",
+           "in_tip_region", "tip_dome"]
 
 #: [m] edge rounding of the phalanges ([design]: a printed shell with filleted edges)
 PHALANX_EDGE_RADIUS = 4.0e-3
@@ -39,6 +40,12 @@ KNUCKLE_MASS = 0.5e-3
 KNUCKLE_RADIUS = 4.0e-3
 #: icosphere subdivisions of the hull spheres (3: 642 vertices per sphere, volume -0.5 %)
 SPHERE_SUBDIVISIONS = 3
+
+#: [deg] the fingertip region of a distal phalanx starts this far up its dome from the pad
+#: equator (the dome's palmar point, where the ``{digit}_tip`` pad frame sits): a tip pinch
+#: presses the distal half of the dome, a pad grasp the pad below it ([design], see
+#: :func:`in_tip_region`)
+TIP_REGION_ELEVATION_DEG = 30.0
 
 _G_PER_KG = 1e3
 _CM3_PER_M3 = 1e6
@@ -95,6 +102,40 @@ def _phalanx(length: float, width: float, thickness: float, *, tip: bool) -> tri
     dy = width / 2 - rt
     pts += [_sphere_points((0.0, y, length - rt), rt) for y in (-dy, dy)]
     return _hull(np.vstack(pts))
+
+
+def tip_dome(spec, digit: str) -> tuple[np.ndarray, float]:
+    """The sphere that ends ``digit``'s distal phalanx: its centre (3,) [m] in the
+    ``{digit}_distal`` link frame (on the digit's axis) and its radius [m]. The collision mesh
+    is the hull of two such spheres 1 mm apart across the digit (width 17 vs thickness 16 mm),
+    so a fingertip touches an object where this sphere faces the object's nearest point."""
+    d = spec.digit(digit)
+    rt = min(d.thickness, d.width) / 2
+    return np.array([0.0, 0.0, d.lengths[2] - rt]), rt
+
+
+def fingertip_contact(spec, digit: str, elevation_deg: float) -> np.ndarray:
+    """Frame (4x4, in the ``{digit}_distal`` link frame) on the tip dome of ``digit``'s distal
+    phalanx, ``elevation_deg`` up the dome from its palmar equator towards the digit's end:
+    origin on the surface (on the digit's mid-plane, y = 0), +x the outward surface normal,
+    +y the link's +y, +z = x cross y. At 0 deg it is the pad facing palmar, at 90 deg the very
+    end of the digit."""
+    c, rt = tip_dome(spec, digit)
+    a = np.radians(elevation_deg)
+    n = np.array([np.cos(a), 0.0, np.sin(a)])
+    T = np.eye(4)
+    T[:3, 0], T[:3, 1], T[:3, 2] = n, (0.0, 1.0, 0.0), np.cross(n, (0.0, 1.0, 0.0))
+    T[:3, 3] = c + rt * n
+    return T
+
+
+def in_tip_region(spec, digit: str, p_link) -> np.ndarray:
+    """Whether points ``p_link`` (..., 3) [m] in the ``{digit}_distal`` link frame lie on the
+    fingertip: beyond :data:`TIP_REGION_ELEVATION_DEG` up the tip dome, i.e. within
+    ``rt (1 - sin 30 deg)`` (4 mm on the 16 mm phalanges) of the digit's end along its axis."""
+    c, rt = tip_dome(spec, digit)
+    z0 = c[2] + rt * np.sin(np.radians(TIP_REGION_ELEVATION_DEG))
+    return np.asarray(p_link, float)[..., 2] >= z0
 
 
 def geometry_links() -> tuple[str, ...]:

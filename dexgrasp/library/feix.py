@@ -256,6 +256,13 @@ def check_contact_groups(groups, grasp: FeixGrasp | None, ok) -> list[tuple[tupl
         if ok(p + ("min",)) and ok(p + ("links",)) and n_min > len(set(links)):
             out.append((p + ("min",), f"min {n_min} exceeds the number of links "
                                       f"({len(set(links))})"))
+        if g.get("region") == "tip" and ok(p + ("links",)):
+            for j, link in enumerate(links):
+                if isinstance(link, str) and link in LINK_NAMES and \
+                        not link.endswith("_distal"):
+                    out.append((p + ("links", j), f"link '{link}' has no fingertip: a "
+                                                  f"region 'tip' group lists distal links "
+                                                  f"only"))
         n_dig = g.get("min_digits", 1)
         digits = {str(ln).split("_")[0] for ln in links}
         if ok(p + ("min_digits",)) and ok(p + ("links",)) and n_dig > len(digits):

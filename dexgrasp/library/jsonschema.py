@@ -107,7 +107,12 @@ POSTURE_SCHEMA: dict = {
                     "min_digits": {"type": "integer", "minimum": 1, "default": 1,
                                    "description": "how many distinct digits of the links "
                                                   "(thumb, index, middle, ring, little; the "
-                                                  "palm counts as one) must touch"}}}},
+                                                  "palm counts as one) must touch"},
+                    "region": {"type": "string", "enum": ["any", "tip"], "default": "any",
+                               "description": "where on the links the contact must be: any"
+                                              "where, or (distal links only) the fingertip, "
+                                              "the distal half of the tip dome (a tip "
+                                              "pinch)"}}}},
         "notes": {"type": "string", "default": "", "description": "free text"},
     },
 }

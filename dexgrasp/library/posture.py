@@ -76,30 +76,41 @@ class PostureKeyframe:
 @dataclass(frozen=True)
 class ContactGroup:
     """At least ``min`` of ``links`` of virtual finger ``vf`` must touch the object, on at
-    least ``min_digits`` distinct digits (:func:`digit_of`)."""
+    least ``min_digits`` distinct digits (:func:`digit_of`). ``region`` ``"tip"`` counts only
+    what a distal link presses with its fingertip (the distal half of its tip dome,
+    :func:`dexgrasp.hand.geometry.in_tip_region`): a tip pinch, which a pad pinch must not
+    pass for; ``"any"`` (default) counts the whole link."""
 
     vf: int
     links: tuple[str, ...]
     min: int
     min_digits: int = 1
+    region: str = "any"
 
-    def unmet(self, touching) -> str | None:
-        """Why ``touching`` (link names) does not meet the group, or ``None``."""
-        hit = [ln for ln in self.links if ln in touching]
+    def _pick(self, touching, tip_touching):
+        return tip_touching if self.region == "tip" else touching
+
+    def unmet(self, touching, tip_touching=()) -> str | None:
+        """Why ``touching`` (link names; ``tip_touching``: the links touching with their
+        fingertip, for a ``tip`` group) does not meet the group, or ``None``."""
+        hit = [ln for ln in self.links if ln in self._pick(touching, tip_touching)]
         digits = sorted({digit_of(ln) for ln in hit})
         if len(hit) < self.min or len(digits) < self.min_digits:
-            return (f"VF{self.vf}: {len(hit)} of {list(self.links)} touch the object "
+            where = " with their fingertips" if self.region == "tip" else ""
+            return (f"VF{self.vf}: {len(hit)} of {list(self.links)} touch the object{where} "
                     f"({', '.join(hit) or 'none'}; digits {', '.join(digits) or 'none'}), "
                     f"need {self.min} link(s) on {self.min_digits} digit(s)")
         return None
 
-    def margin_n(self, forces) -> float:
+    def margin_n(self, forces, tip_forces=None) -> float:
         """How hard the weakest contact this group depends on presses [N], from ``forces``
-        (link name -> normal force): the ``min``-th largest force among its links or the
+        (link name -> normal force; ``tip_forces``: the part of it pressed with the
+        fingertip, for a ``tip`` group): the ``min``-th largest force among its links or the
         ``min_digits``-th largest of its digits' strongest links, whichever is lower (0 when
         too few touch at all). The group is met (:meth:`unmet`, on the links pressing above a
         threshold) exactly when this margin exceeds that threshold: a pass whose margin sits
         just above it holds by a thread."""
+        forces = (tip_forces or {}) if self.region == "tip" else forces
         per_link = {ln: float(forces.get(ln, 0.0)) for ln in self.links}
         digit: dict[str, float] = {}
         for ln, v in per_link.items():
@@ -171,7 +182,7 @@ class Posture:
                                              zip(ACTUATOR_NAMES, k.actuators, strict=True)}}
                           for k in self.keyframes],
             "expected_contacts": [{"vf": c.vf, "links": list(c.links), "min": c.min,
-                                   "min_digits": c.min_digits}
+                                   "min_digits": c.min_digits, "region": c.region}
                                   for c in self.expected_contacts],
             "notes": self.notes}
 
@@ -260,7 +271,7 @@ def _build(loc: Located, grasp: FeixGrasp) -> Posture:
         approach_offset=_readonly(np.array(ap["offset_mm"]) * 1e-3),
         approach_duration_s=float(ap["duration_s"]), keyframes=tuple(kfs),
         expected_contacts=tuple(ContactGroup(g["vf"], tuple(g["links"]), g.get("min", 1),
-                                             g.get("min_digits", 1))
+                                             g.get("min_digits", 1), g.get("region", "any"))
                                 for g in data["expected_contacts"]),
         notes=data["notes"])
 

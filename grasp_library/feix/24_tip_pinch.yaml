@@ -14,8 +14,8 @@ keyframes:
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_ip: 15.3, index_mcp: 7.97, index_pip: 72.36, thumb_abd: 36.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 0.0, thumb_ip: 15.3, index_mcp: 17.97, index_pip: 82.36}}
 expected_contacts:
-  - {vf: 1, links: [thumb_distal], min: 1}
-  - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
+  - {vf: 1, links: [thumb_distal], min: 1, region: tip}
+  - {vf: 2, links: [index_distal], min: 1, min_digits: 1, region: tip}
 notes: >-
   Tip pinch: a 6 mm bead between the thumb tip and the tip of the strongly curled index
   finger; other fingers curled away. Kinematic search: links within 1 mm of the object at the
@@ -25,4 +25,7 @@ notes: >-
   full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits none),
   need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal'] touch the object (none; digits
   none), need 1 link(s) on 1 digit(s); disturbance +x: object prim_bead_6 flung away;
-  disturbance -x: object prim_bead_6 flung away; disturbance ....
+  disturbance -x: object prim_bead_6 flung away; disturbance .... Both contact groups are
+  `region: tip` since 2026-12-18 (the fingertips, not the pads, must touch). `dexgrasp plan
+  pad` on the fingertips loses the bead (seed 0) and the 20 mm sphere (seeds 0-2) here: the
+  index presses, the thumb never does; the file is kept as it was planned.

@@ -1,31 +1,39 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
 # Feix #24 Tip Pinch on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
-# ported from grasp_library/feix by `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`;
+# planned afresh by `dexgrasp plan pad --seed 3` on the fingertips (`region: tip`);
 # judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
 feix: {id: 24, name: Tip Pinch, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
-object: prim_bead_6
+object: prim_sphere_20
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-35.35, -59.74, -132.04]
+  position_mm: [-34.38, -70.11, -120.53]
   rpy_deg: [-17.1, -53.6, -69.1]
 approach:
-  offset_mm: [-40.0, 0.0, 0.0]
+  offset_mm: [0.0, 0.0, -40.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.65, thumb_cmc: 4.41, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -59.77, index_mcp: 94.8, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.65, thumb_cmc: 29.41, thumb_mcp: 0.07, thumb_ip: 0.03, index_abd: -59.77, index_mcp: 119.8, index_pip: 4.04, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 54.41, thumb_mcp: 25.07, thumb_ip: 25.03, index_mcp: 120.0, index_pip: 29.04}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 15.3, thumb_mcp: 27.66, thumb_ip: 60.12, index_abd: -9.06, index_mcp: 0.0, index_pip: 51.45}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 10.1, thumb_mcp: 44.21, thumb_ip: 35.12, index_abd: -9.06, index_mcp: 23.88, index_pip: 54.78}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 40.93, thumb_cmc: 7.6, thumb_mcp: 52.15, thumb_ip: 23.12, index_abd: -9.06, index_mcp: 35.88, index_pip: 56.38}}
 expected_contacts:
-  - {vf: 1, links: [thumb_distal], min: 1}
-  - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
+  - {vf: 1, links: [thumb_distal], min: 1, region: tip}
+  - {vf: 2, links: [index_distal], min: 1, min_digits: 1, region: tip}
 notes: >-
-  Feix #24 Tip Pinch: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic, python-
-  fcl): pads {'thumb': 1.0, 'index': 1.0} mm from the object's surface (target 1), pad normals
-  {'thumb': 4.8, 'index': 1.4} deg off the direction to it, worst penetration 0 mm, opposition
-  gap 0.233, the other fingers open; pregrasp opened 25 deg, approach offset [-40, 0, 0] mm
-  (least sweep clearance 4.4 mm), squeeze 12 deg past the grasp. Tuned by `dexgrasp plan tune`
-  (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 16 screened
-  rollouts): squeeze 25 deg, offset (4.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +12
-  deg; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits
-  none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal'] touch the object (none;
-  digits none), need 1 link(s) on 1 digit(s); disturbance +x: object prim_bead_6 flung away;
-  disturbance -x: object prim_bead_6 flung away; disturbance +y: .
+  Tip pinch: the 20 mm sphere held between the fingertips of the thumb and the index, the
+  other fingers open. The object is the 20 mm sphere, not the built-in library's 6 mm bead: on
+  the bead the fingertip plans either lose it (the thumb never presses) or hold it turning
+  34-44 deg with the thumb's approach pressing it 1.1-1.9 N. Both contact groups are `region:
+  tip`, so the contacts must be on the fingertips (the distal half of the tip dome), not the
+  pads: #33's pad pinch of the same sphere fails that rule. Feix #24 Tip Pinch: fingertip
+  grasp planned by `dexgrasp plan pad` (seed 3; kinematic, python-fcl; fingertip domes on the
+  object, the contact up the dome by thumb 47 deg, index 54 deg): pads {'thumb': 1.0, 'index':
+  1.0} mm from the object's surface (target 1), pad normals {'thumb': 0.0, 'index': 0.0} deg
+  off the direction to it, worst penetration 0 mm, opposition gap 0.034; pregrasp opened 25
+  deg, approach offset [0.0, 0.0, -40.0] mm (least sweep clearance 0.8 mm), squeeze 12 deg
+  past the grasp. In the rollout the thumb's contact sits 71 deg and the index's 60 deg up
+  their domes (index end-on, the thumb with the ulnar side of its tip); the thumb barely
+  touches at the end of the squeeze (0.01 N, object fixed) and the index presses the sphere
+  onto it once the fixture lets go (release shift 1.3 mm). `dexgrasp library check --spec`
+  (protocol dexgrasp): PASS, drift 0.9 mm, rotation 2.7 deg, both fingertips 6.1 N, epsilon 0
+  (two contacts resist no torque about the line between them); the index's proximal phalanx
+  presses the middle finger's with 6.8 N. With the palm moved 1 mm along palm +-x and +-y it
+  passes 4 of 4 (fingertips 5.6-6.4 N).
