@@ -1,17 +1,17 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
 # Feix #24 Tip Pinch on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
-# planned afresh by `dexgrasp plan pad --seed 3` on the fingertips (`region: tip`);
+# planned afresh by `dexgrasp plan pad --seed 3` on the fingertips (`region: tip`), then `plan settle`;
 # judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
 feix: {id: 24, name: Tip Pinch, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
 object: prim_sphere_20
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-34.38, -70.11, -120.53]
-  rpy_deg: [-17.1, -53.6, -69.1]
+  position_mm: [-34.38, -49.63, -130.37]
+  rpy_deg: [-10.55, -46.61, -77.73]
 approach:
   offset_mm: [0.0, 0.0, -40.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 15.3, thumb_mcp: 27.66, thumb_ip: 60.12, index_abd: -9.06, index_mcp: 0.0, index_pip: 51.45}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 14.79, thumb_mcp: 26.74, thumb_ip: 58.13, index_abd: -9.06, index_mcp: 0.0, index_pip: 51.45}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 10.1, thumb_mcp: 44.21, thumb_ip: 35.12, index_abd: -9.06, index_mcp: 23.88, index_pip: 54.78}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 40.93, thumb_cmc: 7.6, thumb_mcp: 52.15, thumb_ip: 23.12, index_abd: -9.06, index_mcp: 35.88, index_pip: 56.38}}
 expected_contacts:
@@ -29,11 +29,15 @@ notes: >-
   1.0} mm from the object's surface (target 1), pad normals {'thumb': 0.0, 'index': 0.0} deg
   off the direction to it, worst penetration 0 mm, opposition gap 0.034; pregrasp opened 25
   deg, approach offset [0.0, 0.0, -40.0] mm (least sweep clearance 0.8 mm), squeeze 12 deg
-  past the grasp. In the rollout the thumb's contact sits 71 deg and the index's 60 deg up
-  their domes (index end-on, the thumb with the ulnar side of its tip); the thumb barely
-  touches at the end of the squeeze (0.01 N, object fixed) and the index presses the sphere
-  onto it once the fixture lets go (release shift 1.3 mm). `dexgrasp library check --spec`
-  (protocol dexgrasp): PASS, drift 0.9 mm, rotation 2.7 deg, both fingertips 6.1 N, epsilon 0
-  (two contacts resist no torque about the line between them); the index's proximal phalanx
-  presses the middle finger's with 6.8 N. With the palm moved 1 mm along palm +-x and +-y it
-  passes 4 of 4 (fingertips 5.6-6.4 N).
+  past the grasp. As planned it passed (drift 0.9 mm, rotation 2.7 deg, fingertips 6.1 N, 4 of
+  4 with the palm moved 1 mm), but the thumb barely touched at the end of the squeeze (0.01 N,
+  object fixed) and the index pressed the sphere onto it once the fixture let go (release
+  shift 1.3 mm). Re-staged by `dexgrasp plan settle` (protocol dexgrasp, round 1) where that
+  grasp settled: the hand pose moved 22.7 mm and turned 8.9 deg (the sphere turned in the
+  pinch, and the palm, about 140 mm away, swings with it). `dexgrasp library check --spec` (protocol
+  dexgrasp): PASS, drift 0.8 mm, rotation 4.2 deg, both fingertips 5.3 N (6.8 and 6.0 N at the
+  end of the squeeze), release shift 0.46 mm, epsilon 0 (two contacts resist no torque about
+  the line between them). The contacts sit 71 deg (thumb, with the ulnar side of its tip) and
+  59 deg (index) up their domes. The index's proximal phalanx presses the middle finger's with
+  6.5 N. With the palm moved 1 mm along palm +-x and +-y it passes 4 of 4 (fingertips 5.4-6.6
+  N).
