@@ -10,9 +10,9 @@ import yaml
 
 from dexgrasp.hand.geometry import (
     TIP_REGION_ELEVATION_DEG,
-    fingertip_contact,
     in_tip_region,
     link_collision_meshes,
+    tip_dome,
 )
 from dexgrasp.hand.names import FINGERS
 from dexgrasp.hand.spec import HandSpec
@@ -27,28 +27,38 @@ def spec():
     return HandSpec.default()
 
 
+def _on_dome(spec, digit, elevation_deg):
+    """The point (3,) [m, distal link frame] of ``digit``'s tip dome ``elevation_deg`` up from
+    its palmar equator (0: the pad, 90: the digit's end), on its mid-plane, and the outward
+    normal there."""
+    c, rt = tip_dome(spec, digit)
+    a = np.radians(elevation_deg)
+    n = np.array([np.cos(a), 0.0, np.sin(a)])
+    return c + rt * n, n
+
+
 @pytest.mark.parametrize("digit", FINGERS)
-def test_fingertip_frame_lies_on_the_tip_dome_and_faces_out(spec, digit):
-    """Over the dome's elevations the frame's origin is on the distal phalanx's collision
-    surface (to the icosphere's tessellation) and its +x is the outward surface normal
-    there: a step along +x leaves the solid, a step against it enters it."""
+def test_tip_dome_lies_on_the_distal_mesh_and_faces_out(spec, digit):
+    """Over the dome's elevations the points of `tip_dome`'s sphere are on the distal
+    phalanx's collision surface (to the icosphere's tessellation) and the sphere's normal is
+    the outward surface normal there: a step along it leaves the solid, a step against it
+    enters it."""
     import trimesh
     mesh = link_collision_meshes(spec)[f"{digit}_distal"]
     pq = trimesh.proximity.ProximityQuery(mesh)
     for el in np.linspace(0.0, 90.0, 10):
-        T = fingertip_contact(spec, digit, el)
-        p, n = T[:3, 3], T[:3, 0]
+        p, n = _on_dome(spec, digit, el)
         assert abs(pq.signed_distance([p])[0]) < 0.1e-3, el        # on the surface
         assert pq.signed_distance([p + 0.5e-3 * n])[0] < 0 < pq.signed_distance([p - 0.5e-3 * n])[0]
-        assert np.allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3)) and np.linalg.det(T[:3, :3]) > 0
+        assert np.isclose(np.linalg.norm(n), 1.0)
 
 
 @pytest.mark.parametrize("digit", FINGERS)
 def test_tip_region_starts_30_deg_up_the_dome_and_excludes_the_pad(spec, digit):
     from dexgrasp.kinematics.chain import HandChain
-    above = fingertip_contact(spec, digit, TIP_REGION_ELEVATION_DEG + 1.0)[:3, 3]
-    below = fingertip_contact(spec, digit, TIP_REGION_ELEVATION_DEG - 1.0)[:3, 3]
-    end = fingertip_contact(spec, digit, 90.0)[:3, 3]
+    above = _on_dome(spec, digit, TIP_REGION_ELEVATION_DEG + 1.0)[0]
+    below = _on_dome(spec, digit, TIP_REGION_ELEVATION_DEG - 1.0)[0]
+    end = _on_dome(spec, digit, 90.0)[0]
     assert in_tip_region(spec, digit, above) and in_tip_region(spec, digit, end)
     assert not in_tip_region(spec, digit, below)
     # the pad frame the pad planner aims with ({digit}_tip) is not on the fingertip

@@ -619,8 +619,9 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                                          min(cands, key=lambda c: (c[1], c[0])))
     pose_others(others)
     A, t = unpack(x)
+    tm = terms(x)[2]
     el = {d: round(float(np.degrees(np.arcsin(np.clip(up, -1, 1)))))
-          for d, (_, _, _, up) in zip(digits, terms(x)[2], strict=True) if up is not None}
+          for d, (_, _, _, up) in zip(digits, tm, strict=True) if up is not None}
     grasp = {n: round(float(np.degrees(A[ACTUATOR_NAMES.index(n)])), 2) for n in names}
 
     # fingers out of the grasp, open or curled as the solution has them, in every keyframe
@@ -631,7 +632,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     T_po[:3, :3], T_po[:3, 3] = R_po, t
     T_new = np.linalg.inv(T_po)
     flex = {a for d in digits for a in _FLEXION[d]}
-    closing = _tip_closing(kin, A, tip_digits, dome, terms(x)[2], digits, R_po)
+    closing = _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po)
 
     def build(open_by, offset_mm):
         out = copy.deepcopy(data)

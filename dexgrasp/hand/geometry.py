@@ -29,8 +29,8 @@ from dexgrasp.hand.names import FINGERS, LINK_NAMES, LONG_FINGERS, digit_links
 
 __all__ = ["PHALANX_EDGE_RADIUS", "KNUCKLE_MASS", "KNUCKLE_RADIUS", "SPHERE_SUBDIVISIONS",
            "link_visual_meshes", "link_collision_meshes", "link_masses", "link_inertials",
-           "hand_dimensions", "geometry_links", "TIP_REGION_ELEVATION_DEG", "fingertip_contact",
-           "in_tip_region", "tip_dome"]
+           "hand_dimensions", "geometry_links", "TIP_REGION_ELEVATION_DEG", "in_tip_region",
+           "tip_dome"]
 
 #: [m] edge rounding of the phalanges ([design]: a printed shell with filleted edges)
 PHALANX_EDGE_RADIUS = 4.0e-3
@@ -112,21 +112,6 @@ def tip_dome(spec, digit: str) -> tuple[np.ndarray, float]:
     d = spec.digit(digit)
     rt = min(d.thickness, d.width) / 2
     return np.array([0.0, 0.0, d.lengths[2] - rt]), rt
-
-
-def fingertip_contact(spec, digit: str, elevation_deg: float) -> np.ndarray:
-    """Frame (4x4, in the ``{digit}_distal`` link frame) on the tip dome of ``digit``'s distal
-    phalanx, ``elevation_deg`` up the dome from its palmar equator towards the digit's end:
-    origin on the surface (on the digit's mid-plane, y = 0), +x the outward surface normal,
-    +y the link's +y, +z = x cross y. At 0 deg it is the pad facing palmar, at 90 deg the very
-    end of the digit."""
-    c, rt = tip_dome(spec, digit)
-    a = np.radians(elevation_deg)
-    n = np.array([np.cos(a), 0.0, np.sin(a)])
-    T = np.eye(4)
-    T[:3, 0], T[:3, 1], T[:3, 2] = n, (0.0, 1.0, 0.0), np.cross(n, (0.0, 1.0, 0.0))
-    T[:3, 3] = c + rt * n
-    return T
 
 
 def in_tip_region(spec, digit: str, p_link) -> np.ndarray:

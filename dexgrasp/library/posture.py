@@ -87,8 +87,9 @@ class ContactGroup:
     min_digits: int = 1
     region: str = "any"
 
-    def _pick(self, touching, tip_touching):
-        return tip_touching if self.region == "tip" else touching
+    def _pick(self, anywhere, on_tip):
+        """What the group counts: ``on_tip`` for a ``tip`` group, else ``anywhere``."""
+        return on_tip if self.region == "tip" else anywhere
 
     def unmet(self, touching, tip_touching=()) -> str | None:
         """Why ``touching`` (link names; ``tip_touching``: the links touching with their
@@ -110,7 +111,7 @@ class ContactGroup:
         too few touch at all). The group is met (:meth:`unmet`, on the links pressing above a
         threshold) exactly when this margin exceeds that threshold: a pass whose margin sits
         just above it holds by a thread."""
-        forces = (tip_forces or {}) if self.region == "tip" else forces
+        forces = self._pick(forces, tip_forces or {})
         per_link = {ln: float(forces.get(ln, 0.0)) for ln in self.links}
         digit: dict[str, float] = {}
         for ln, v in per_link.items():
