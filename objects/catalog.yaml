@@ -217,7 +217,7 @@ objects:
     fill_fraction: 0.30
     source: "Feix taxonomy test object (power disk, ~70 mm x 15 mm, like a jar lid); 3D-printed as in the paper; mass = volume x PLA density x fill"
     source_kind: derived
-    feix: [10]
+    feix: [10, 12]
 
   - name: prim_disc_40
     category: taxonomy_primitive

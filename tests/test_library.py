@@ -329,7 +329,7 @@ def test_opposed_thumb_library_holds_feix_types_that_validate():
             notes = " ".join(mine["notes"].split())
             assert "not the built-in library's" in notes, (p.name, mine["object"])
         assert p.read_text().splitlines()[0] == SCHEMA_COMMENT, p.name
-    assert same_object >= 30
+    assert same_object >= 29
 
 
 def test_opposed_thumb_library_covers_the_whole_taxonomy():

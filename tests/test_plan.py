@@ -254,6 +254,38 @@ def test_reach_closes_the_named_digits_from_the_grasp_on_within_limits(tmp_path)
                 assert d[i] == pytest.approx(0.0, abs=1e-9), (j, n)
 
 
+def test_reach_closes_further_past_a_contact_relative_squeeze(tmp_path):
+    """A short digit that also stalled (on a neighbour, say) closes ``reach_deg`` past its
+    rebased targets: the contact-relative squeeze sets those outright and must not erase the
+    reach (it did until 2026-12-18, so ``plan tune`` tried #22's ring at +8 and +16 deg and
+    screened the same rollout three times)."""
+    path = LIB / "02_small_diameter.yaml"
+    data = yaml.safe_load(path.read_text())
+    kf = data["keyframes"]
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    sq = effective_actuators(kf)[last_stage(kf, "squeeze")]
+    stall = (("ring_mcp", round(sq["ring_mcp"] - 20.0, 2)), ("index_mcp", sq["index_mcp"] - 5))
+    lim = actuator_limits_deg()
+    only = _write(tmp_path, apply_candidate(data, Candidate(
+        stall_deg=stall, stall_squeeze_deg=10.0)), path.name)
+    a = load_posture(only)
+    both = apply_candidate(data, Candidate(stall_deg=stall, stall_squeeze_deg=10.0,
+                                           reach_deg=8.0, reach_digits=("ring",)))
+    b = load_posture(_write(tmp_path, both, path.name))
+    gi = [k.stage for k in b.keyframes].index("grasp")
+    for j in range(gi, len(b.keyframes)):
+        before = dict(zip(ACTUATOR_NAMES, np.degrees(a.keyframes[j].actuators), strict=True))
+        after = dict(zip(ACTUATOR_NAMES, np.degrees(b.keyframes[j].actuators), strict=True))
+        for n in ACTUATOR_NAMES:
+            v = after[n] - before[n]
+            if n in ("ring_mcp", "ring_pip"):
+                want = min(before[n] + 8.0, lim[n][1]) - before[n]
+                assert v == pytest.approx(want, abs=0.01), (j, n)
+                assert v > 0.0 or n == "ring_pip", (j, n)   # the PIP may sit at its limit
+            else:
+                assert v == pytest.approx(0.0, abs=1e-9), (j, n)
+
+
 def test_short_digits_and_push_offset_read_the_screened_result():
     from types import SimpleNamespace
 

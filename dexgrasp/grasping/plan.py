@@ -232,10 +232,12 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
                                cand.squeeze_deg)
             sq[n] = round(float(np.clip(v, lim[n][0], lim[n][1])), 2)
         out["keyframes"][si]["actuators_deg"] = sq
-    if cand.reach_deg and cand.reach_digits:
-        _reach(out, cand)
     if cand.stall_deg:
         _rebase_on_stall(out, data, cand)
+    # after the contact-relative rebase, which sets stalled actuators' targets outright: a
+    # short digit that stalled (on a neighbour, say) must still close further
+    if cand.reach_deg and cand.reach_digits:
+        _reach(out, cand)
     return out
 
 

@@ -3,31 +3,35 @@
 # ported from grasp_library/feix by `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`;
 # judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
 feix: {id: 12, name: Precision Disk, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: abducted}
-object: prim_disc_40
+object: prim_disc_70
 hand_pose:            # the palm frame in the object frame
-  position_mm: [134.87, -6.47, -94.86]
+  position_mm: [152.9, 13.13, -52.98]
   rpy_deg: [0.0, -90.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 59.36, thumb_cmc: 8.69, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.0, index_mcp: 87.03, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 91.26, middle_pip: 0.0, ring_abd: -0.0, ring_mcp: 93.28, ring_pip: 0.0, little_abd: -0.0, little_mcp: 78.2, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 59.36, thumb_cmc: 33.69, thumb_mcp: 1.49, thumb_ip: 0.21, index_abd: -0.0, index_mcp: 112.03, index_pip: 5.95, middle_abd: 0.0, middle_mcp: 116.26, middle_pip: 5.71, ring_abd: -0.0, ring_mcp: 118.28, ring_pip: 6.92, little_abd: -0.0, little_mcp: 103.2, little_pip: 0.02}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 59.36, thumb_cmc: 45.69, thumb_mcp: 13.49, thumb_ip: 12.21, index_abd: -0.0, index_mcp: 120.0, index_pip: 17.95, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 17.71, ring_abd: -0.0, ring_mcp: 120.0, ring_pip: 18.92, little_abd: -0.0, little_mcp: 115.2, little_pip: 12.02}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 16.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -21.61, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 10.64, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 41.15, thumb_mcp: 17.17, thumb_ip: 11.63, index_abd: -21.61, index_mcp: 28.46, index_pip: 5.86, middle_abd: -16.95, middle_mcp: 31.54, middle_pip: 2.7, ring_abd: 10.64, ring_mcp: 31.3, ring_pip: 2.49, little_abd: 24.38, little_mcp: 35.22, little_pip: 0.2}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 47.15, thumb_mcp: 23.17, thumb_ip: 17.63, index_abd: -21.61, index_mcp: 40.46, index_pip: 17.86, middle_abd: -16.95, middle_mcp: 43.54, middle_pip: 14.7, ring_abd: 10.64, ring_mcp: 43.3, ring_pip: 14.49, little_abd: 24.38, little_mcp: 47.22, little_pip: 12.2}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
 notes: >-
   Feix #12 Precision Disk: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic,
-  python-fcl): pads {'thumb': 1.78, 'index': 7.68, 'middle': 7.02, 'ring': 6.76, 'little':
-  15.11} mm from the object's surface (target 1), pad normals {'thumb': 44.4, 'index': 70.7,
-  'middle': 68.9, 'ring': 71.4, 'little': 78.8} deg off the direction to it, worst penetration
-  4.78 mm, opposition gap 0.653, the other fingers open; pregrasp opened 25 deg, approach
-  offset [-40, 0, 0] mm (least sweep clearance 3.7 mm), squeeze 12 deg past the grasp. Tuned
-  by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 16 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x0, thumb_abd +0 deg; full-protocol result FAIL:
-  VF1: 0 of ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1
-  digit(s); VF2: 0 of ['index_distal', 'middle_distal', 'ring_distal', 'little_distal'] touch
-  the object (none; digits none), need 4 link(s) on 4 digit(s); disturbance +x: object
-  prim_disc_40 flung away; disturbance -.
+  python-fcl): pads {'thumb': 1.0, 'index': 1.01, 'middle': 1.01, 'ring': 1.0, 'little': 0.99}
+  mm from the object's surface (target 1), pad normals {'thumb': 18.6, 'index': 30.5,
+  'middle': 26.5, 'ring': 27.5, 'little': 24.2} deg off the direction to it, worst penetration
+  0 mm, opposition gap 0, the other fingers curled; pregrasp opened 25 deg, approach offset
+  [-40.0, 0.0, 0.0] mm (least sweep clearance 4.6 mm), squeeze 12 deg past the grasp. The
+  object is the 70 mm disc, not the built-in library's 40 mm disc: on the 40 mm one four
+  fingertips 19 mm apart do not reach its rim (the little stopped 15 mm off it, at the limit
+  of its MCP). Planned afresh on the 70 mm disc by `dexgrasp plan pad --seed 0`, then edited
+  by hand (2026-12-18): the thumb's squeeze 6 deg past the grasp instead of 12 (thumb_cmc,
+  thumb_mcp, thumb_ip), since at 12 deg the thumb pushed the disc 14.6 mm into the fingers
+  when the fixture let go and the middle finger then held it with its middle phalanx. `library
+  check --spec`: PASS, drift 2.0 mm, rotation 3.7 deg, epsilon 0.19, weakest fingertip (index)
+  0.21 N, release shift 15.9 mm (the disc still slides towards the palm when the fixture lets
+  go). Fragile: thumb squeezes of 4 and 8 deg fail, and with the palm moved 1 mm along palm
+  +x, -x, +y, -y it passes 1 of 4; every one of those holds the disc in all six directions but
+  presses it with a middle phalanx instead of a fingertip.
