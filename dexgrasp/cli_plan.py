@@ -209,9 +209,14 @@ def plan_thumb(files, src_spec, seat, standoff_mm, squeeze_deg, dst_spec, seed, 
 @click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to plan for (default: the built-in hand).")
 @click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--with-digit", "extra", multiple=True,
+              type=click.Choice(["index", "middle", "ring", "little"]),
+              help="Also plan this finger onto the object, though no expected-contact group "
+                   "lists it (a supporting digit, like the index on a writing tripod's pen); "
+                   "the expected contacts are kept. Repeatable.")
 @click.option("--write", is_flag=True, help="Write the planned grasp into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_pad(files, dst_spec, seed, write, as_json):
+def plan_pad(files, dst_spec, seed, extra, write, as_json):
     """Plan the pad grasp of POSTURE_FILE... afresh: the contact digits and the object's
     position solved together so every contact pad sits on the object's surface facing it
     (kinematic; python-fcl collisions). Judge the result with `dexgrasp library check`.
@@ -226,7 +231,8 @@ def plan_pad(files, dst_spec, seed, write, as_json):
     tip into it). See dexgrasp.grasping.thumb."""
     from dexgrasp.grasping.thumb import synthesize_pad_grasp
     _resolve_files(files, dst_spec, write, as_json,
-                   lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed),
+                   lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed,
+                                                              extra_digits=tuple(extra)),
                    lambda fit: fit._asdict(),
                    lambda fit: (f"pads {dict(zip(fit.digits, fit.distance_mm, strict=True))} "
                                 f"mm, normals {dict(zip(fit.digits, fit.normal_deg, strict=True))}"

@@ -99,6 +99,35 @@ def test_synthesized_pad_grasp_puts_the_pads_on_the_surface(kin):
     assert dist[0] * 1e3 == pytest.approx(fit.distance_mm[1], abs=0.25)
 
 
+def test_pad_grasp_plans_an_extra_digit_onto_the_object_and_keeps_the_contacts(kin):
+    """``extra_digits`` (``plan pad --with-digit``): a finger no contact group lists is
+    planned onto the object too (a supporting digit, like the index on a writing tripod's
+    pen), and the expected contacts, which the validation judges, stay as they were. Control:
+    without it the middle finger is not a contact digit. Only fingers may be added."""
+    data = yaml.safe_load(PINCH.read_text())
+    new, fit = synthesize_pad_grasp(data, kin, n_starts=4, extra_digits=("middle",))
+    assert fit.digits == ("thumb", "index", "middle")
+    assert all(0.0 < d < 2.5 for d in fit.distance_mm), fit
+    assert fit.penetration_mm <= 1.0
+    assert new["expected_contacts"] == data["expected_contacts"]
+    assert "--with-digit middle" in new["notes"]
+    import trimesh
+
+    from dexgrasp.grasping.check import object_collision_parts
+    eff = effective_actuators(new["keyframes"])
+    P = kin.forward_actuators(np.radians([eff[last_stage(new["keyframes"], "grasp")][n]
+                                          for n in ACTUATOR_NAMES]))
+    T_op = _palm_in_object(new)
+    mesh = trimesh.util.concatenate(list(object_collision_parts(data["object"])))
+    p_obj = T_op @ np.append(P["middle_tip"][:3, 3], 1.0)
+    _, dist, _ = trimesh.proximity.closest_point(mesh, p_obj[None, :3])
+    assert dist[0] * 1e3 == pytest.approx(fit.distance_mm[2], abs=0.25)
+    with pytest.raises(ValueError, match="must be fingers"):
+        synthesize_pad_grasp(data, kin, extra_digits=("thumb",))
+    from dexgrasp.cli import main
+    assert main(["plan", "pad", str(PINCH), "--with-digit", "thumb"]) == 2
+
+
 def test_opposition_gap_is_zero_exactly_when_the_normals_can_cancel():
     """_opposition: distance from the origin to the convex hull of unit normals. Two opposed
     normals, or three at 120 deg in a plane, can push to a zero net force (gap 0); normals in

@@ -431,7 +431,7 @@ def _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po) -> dict:
 
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                          open_deg: float = 25.0, squeeze_deg: float = 12.0, seed: int = 0,
-                         n_starts: int = 12):
+                         n_starts: int = 12, extra_digits=()):
     """``data`` with a new pad grasp: the contact digits' actuators and the object's position
     in the palm frame solved together (its orientation relative to the palm kept), so that
     every contact digit's pad (``{digit}_tip``: origin on the pad, +x its normal) lies
@@ -444,16 +444,23 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     are first solved again with the gap in the residual. The grasp keyframe takes the
     solution, the pregrasp opens the contact digits' flexion by ``open_deg``, the squeeze
     closes it by ``squeeze_deg`` past the grasp; fingers out of the grasp that the solution
-    opened or curled are written so in every keyframe. Returns ``(new data, PadFit)``."""
+    opened or curled are written so in every keyframe. ``extra_digits``: fingers planned
+    onto the object too although no expected-contact group lists them (a supporting digit the
+    taxonomy's virtual fingers leave out, like the index on a writing tripod's pen); the
+    expected contacts, and so the validation, stay as they are. Returns ``(new data,
+    PadFit)``."""
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
     from dexgrasp.grasping.plan import effective_actuators
     from dexgrasp.kinematics.chain import transform
     hc, lim, rng, eff, gi, si, T_op = _setup(data, kin, hc, seed)
-    digits = tuple(d for d in _DIGIT_ACTS if any(ln.split("_")[0] == d
-                                                 for g in data["expected_contacts"]
-                                                 for ln in g["links"]))
+    unknown = set(extra_digits) - set(_DIGIT_ACTS) | ({"thumb"} & set(extra_digits))
+    if unknown:
+        raise ValueError(f"extra digits must be fingers ({', '.join(list(_DIGIT_ACTS)[1:])}); "
+                         f"got {', '.join(sorted(unknown))}")
+    digits = tuple(d for d in _DIGIT_ACTS if d in extra_digits or any(
+        ln.split("_")[0] == d for g in data["expected_contacts"] for ln in g["links"]))
     if "thumb" not in digits or len(digits) < 2:
         raise ValueError("a pad grasp needs the thumb and at least one finger in "
                          "expected_contacts")
@@ -680,7 +687,9 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         f"{d} {v} deg" for d, v in el.items()) if el else "")
     best_d["notes"] = (
         f"Feix #{feix.get('id')} {feix.get('name')}: {'fingertip' if el else 'pad'} grasp "
-        f"planned by `dexgrasp plan pad` (seed {seed}; kinematic, python-fcl{tips_how}): pads "
+        f"planned by `dexgrasp plan pad` (seed {seed}"
+        f"{''.join(f', --with-digit {d}' for d in digits if d in extra_digits)}; kinematic, "
+        f"python-fcl{tips_how}): pads "
         f"{dict(zip(digits, ds, strict=True))} mm "
         f"from the object's surface (target {standoff_mm:g}), pad normals "
         f"{dict(zip(digits, ns, strict=True))} deg off the direction to it, worst penetration "

@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
 # Feix #12 Precision Disk on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
-# ported from grasp_library/feix by `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`;
+# re-planned on the 70 mm disc by `dexgrasp plan pad --spec ...`, its thumb squeeze then edited by hand;
 # judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
 feix: {id: 12, name: Precision Disk, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: abducted}
 object: prim_disc_70

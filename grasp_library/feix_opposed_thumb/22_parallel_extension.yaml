@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schema/posture.schema.json
 # Feix #22 Parallel Extension on the opposed-thumb variant (dexgrasp/hand/data/dexlink_opposed_thumb.yaml):
-# ported from grasp_library/feix by `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`;
+# ported from grasp_library/feix by `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`, the squeeze then edited by hand;
 # judge it with that hand (`library check --spec ...`). Frames and units: grasp_library/README.md.
 feix: {id: 22, name: Parallel Extension, category: precision, opposition: pad, virtual_fingers: "2-5", thumb: adducted}
 object: prim_plate
