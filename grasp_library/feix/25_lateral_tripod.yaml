@@ -30,4 +30,7 @@ notes: >-
   result FAIL: VF1: 0 of ['thumb_distal', 'thumb_proximal'] touch the object (none; digits
   none), need 1 link(s) on 1 digit(s); VF2: 0 of ['middle_middle', 'middle_distal'] touch the
   object (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: object
-  prim_rod_pen flung away; disturbance -x: ....
+  prim_rod_pen flung away; disturbance -x: .... On 2026-12-18 #20 was re-planned (`plan pad
+  --with-digit index`, then tuned) and passes; this file keeps the old first guess, which #20
+  shared until then: the same recipe on this file (seeds 0, 2 and 3, each tuned with `plan
+  tune --budget 10`) lost the pen.
