@@ -118,10 +118,17 @@ def _object_in_palm(r, body) -> np.ndarray:
     return np.linalg.inv(palm_pose(r.hand)) @ pose_to_matrix(pos, quat)
 
 
-def _contacts(r, body):
+def _contact_points(r, body):
+    """PyBullet's contact points of the hand on ``body`` (one query, shared below)."""
+    return p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid)
+
+
+def _contacts(r, body, cps=None):
+    """Normal force [N] per hand link on ``body``, and the contact points (on the object) and
+    normals (into it); ``cps``: the contact points if already queried."""
     links, pts, nrm = {}, [], []
     names = {v: k for k, v in r.hand.link_index.items()}
-    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+    for c in (_contact_points(r, body) if cps is None else cps):
         if c[9] <= 0:
             continue
         name = names.get(c[3], str(c[3]))
@@ -131,15 +138,16 @@ def _contacts(r, body):
     return links, np.array(pts).reshape(-1, 3), np.array(nrm).reshape(-1, 3)
 
 
-def _tip_forces(r, body, spec) -> dict[str, float]:
-    """Normal force [N] each distal link presses ``body`` with its fingertip (contacts whose
-    point on the hand lies in :func:`dexgrasp.hand.geometry.in_tip_region` of the link)."""
+def _tip_forces(r, cps, spec) -> dict[str, float]:
+    """Normal force [N] each distal link presses the object with its fingertip, from the
+    object's contact points ``cps`` (:func:`_contact_points`; those whose point on the hand
+    lies in :func:`dexgrasp.hand.geometry.in_tip_region` of the link)."""
     from dexgrasp.hand.geometry import in_tip_region
     from dexgrasp.sim.pybullet_hand import pose_to_matrix
     names = {v: k for k, v in r.hand.link_index.items()}
     out: dict[str, float] = {}
     frames: dict[int, np.ndarray] = {}
-    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+    for c in cps:
         name = names.get(c[3], "")
         if c[9] <= 0 or not name.endswith("_distal"):
             continue
@@ -340,9 +348,10 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
                 T_settled[:3, 3] - T_release[:3, 3])) * 1e3, 3)
             res.release_rotation_deg = round(_rot_deg(T_release[:3, :3], T_settled[:3, :3]), 3)
         res.max_current_a = float(np.abs(tr["current_a"]).max())
-        links, pts, nrm = _contacts(r, body)
+        cps = _contact_points(r, body)
+        links, pts, nrm = _contacts(r, body, cps)
         res.contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
-        tips = _tip_forces(r, body, kin.spec)
+        tips = _tip_forces(r, cps, kin.spec)
         res.tip_contact_links = {k: round(v, 4) for k, v in sorted(tips.items())}
         if posture.expected_contacts:
             res.contact_margin_n = round(min(vf.margin_n(links, tips)

@@ -333,8 +333,8 @@ def score(res, groups=()) -> float:
     s = 100.0 * sum(bool(d["held"]) for d in res.per_direction.values()) - approach
     for g in groups:   # pressing at the end of the squeeze (object still fixed) ...
         s += 30.0 * _met(g, res.squeeze_contact_links)
-        s += 20.0 * _met(g, res.tip_contact_links if g.region == "tip"
-                         else res.contact_links)   # ... and still touching after release
+        # ... and still touching after release
+        s += 20.0 * _met(g, g.counted(res.contact_links, res.tip_contact_links))
     s -= min(60.0, 0.5 * (res.hand_self_contact_n or 0.0))
     s -= 60.0 * any(r.startswith("penetration") for r in res.reasons)
     s -= 60.0 * any(r.startswith("self-collision") for r in res.reasons)

@@ -455,7 +455,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     from dexgrasp.grasping.plan import effective_actuators
     from dexgrasp.kinematics.chain import transform
     hc, lim, rng, eff, gi, si, T_op = _setup(data, kin, hc, seed)
-    unknown = set(extra_digits) - set(_DIGIT_ACTS) | ({"thumb"} & set(extra_digits))
+    unknown = set(extra_digits) - (set(_DIGIT_ACTS) - {"thumb"})
     if unknown:
         raise ValueError(f"extra digits must be fingers ({', '.join(list(_DIGIT_ACTS)[1:])}); "
                          f"got {', '.join(sorted(unknown))}")

@@ -87,14 +87,15 @@ class ContactGroup:
     min_digits: int = 1
     region: str = "any"
 
-    def _pick(self, anywhere, on_tip):
-        """What the group counts: ``on_tip`` for a ``tip`` group, else ``anywhere``."""
+    def counted(self, anywhere, on_tip):
+        """What the group counts: ``on_tip`` (links or forces pressed with the fingertip) for
+        a ``tip`` group, else ``anywhere`` (the whole links)."""
         return on_tip if self.region == "tip" else anywhere
 
     def unmet(self, touching, tip_touching=()) -> str | None:
         """Why ``touching`` (link names; ``tip_touching``: the links touching with their
         fingertip, for a ``tip`` group) does not meet the group, or ``None``."""
-        hit = [ln for ln in self.links if ln in self._pick(touching, tip_touching)]
+        hit = [ln for ln in self.links if ln in self.counted(touching, tip_touching)]
         digits = sorted({digit_of(ln) for ln in hit})
         if len(hit) < self.min or len(digits) < self.min_digits:
             where = " with their fingertips" if self.region == "tip" else ""
@@ -111,7 +112,7 @@ class ContactGroup:
         too few touch at all). The group is met (:meth:`unmet`, on the links pressing above a
         threshold) exactly when this margin exceeds that threshold: a pass whose margin sits
         just above it holds by a thread."""
-        forces = self._pick(forces, tip_forces or {})
+        forces = self.counted(forces, tip_forces or {})
         per_link = {ln: float(forces.get(ln, 0.0)) for ln in self.links}
         digit: dict[str, float] = {}
         for ln, v in per_link.items():
