@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out/demo
 WORKERS ?= 2
 
-.PHONY: demo daily opposed test test-all bench bench-grasp lint clean setup
+.PHONY: demo daily daily-opposed opposed test test-all bench bench-grasp lint clean setup
 
 setup: $(STAMP)
 
@@ -33,13 +33,19 @@ demo: $(STAMP)
 	@echo "demo outputs written to $(OUT)/: hand figures (*.txt, *.png, workspace/, urdf/)"
 	@echo "experiment reports: $(OUT)/runs/*/report.html (and report.md)"
 	@echo "the 33 Feix grasps (paper Fig. 7a): $(OUT)/runs/feix_taxonomy/report.html"
-	@echo "more: make daily (the everyday objects, ~50 min on 2 cores), make opposed (the 33 on the"
-	@echo "opposed-thumb variant, ~18 min, compared with the demo's run), make bench (speed figures)"
+	@echo "more: make daily (the everyday objects, ~50 min on 2 cores), make daily-opposed (them on"
+	@echo "the opposed-thumb variant), make opposed (the 33 on the opposed-thumb variant, ~18 min,"
+	@echo "compared with the demo's run), make bench (speed figures)"
 
 daily: $(STAMP)
 	rm -rf $(OUT)/runs/daily_objects
 	$(DEX) run experiment experiments/daily_objects.yaml --out $(OUT)/runs/daily_objects \
 	  --workers $(WORKERS)
+
+daily-opposed: $(STAMP)
+	rm -rf $(OUT)/runs/daily_opposed_thumb
+	$(DEX) run experiment experiments/daily_opposed_thumb.yaml \
+	  --out $(OUT)/runs/daily_opposed_thumb --workers $(WORKERS)
 
 opposed: $(STAMP)
 	rm -rf $(OUT)/runs/feix_opposed_thumb

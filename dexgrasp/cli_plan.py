@@ -79,7 +79,10 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, as_
               help="Tune the adapted posture in simulation (dexgrasp plan tune).")
 @click.option("--budget", default=10, show_default=True, type=click.IntRange(1, 500))
 @click.option("--seed", default=0, show_default=True, type=int)
-def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed):
+@click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to fit and tune for (default: the built-in hand); use "
+                   "with a --library written for it.")
+def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec):
     """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning)."""
     from dexgrasp.grasping.adapt import write_adapted
     from dexgrasp.library.posture import find_posture, load_posture
@@ -88,12 +91,12 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed):
         from dexgrasp.errors import UnknownNameError
         raise UnknownNameError("object", obj, list(load_catalog()))
     tpl = find_posture(int(feix_type) if str(feix_type).isdigit() else feix_type, library)
-    path = write_adapted(tpl.path, obj, out_dir)
+    path = write_adapted(tpl.path, obj, out_dir, kin=_kin(spec) if spec else None)
     load_posture(path)
     click.echo(f"wrote {path}")
     if tune:
         from dexgrasp.grasping.plan import tune_posture
-        r = tune_posture(path, budget=budget, seed=seed, write=True)
+        r = tune_posture(path, budget=budget, seed=seed, write=True, spec=spec)
         click.echo(f"{'PASS' if r.passed else 'FAIL'}  {path}  {r.best.label()}")
         for why in r.result["reasons"]:
             click.echo(f"      {why}")
@@ -115,7 +118,10 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed):
               default=None, help="A feix_taxonomy run directory: give each object the first "
                                  "of its listed types whose library posture passed there.")
 @click.option("--log", "log_path", type=click.Path(dir_okay=False), default=None)
-def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, log_path):
+@click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to fit and tune for (default: the built-in hand); use "
+                   "with a --library written for it.")
+def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, log_path, spec):
     """Build the daily-object library: every daily object of objects/catalog.yaml with the
     first Feix type its entry lists (or, with --prefer-passing, the first that passed),
     adapted from the grasp library and tuned."""
@@ -132,15 +138,16 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
         click.echo(f"types that passed in {feix_run}: {sorted(ids)}", err=True)
     pairs = [(o, i) for o, i in daily_assignments(ids) if not only or o in only]
     paths = []
+    kin = _kin(spec) if spec else None
     for o, i in pairs:
         for old in Path(out_dir).glob(f"*__{o}.yaml"):   # the object's earlier posture
             old.unlink()
-        paths.append(write_adapted(find_posture(i, library).path, o, out_dir))
+        paths.append(write_adapted(find_posture(i, library).path, o, out_dir, kin=kin))
         click.echo(f"wrote {paths[-1]}", err=True)
     if not tune:
         return
     results = tune_many([str(p) for p in paths], budget=budget, seed=seed, write=True,
-                        workers=workers, log=lambda m: click.echo(m, err=True))
+                        workers=workers, log=lambda m: click.echo(m, err=True), spec=spec)
     if log_path:
         save_log(results, log_path)
     n = sum(r.passed for r in results)

@@ -169,12 +169,18 @@ def report_cmd(run_dir, as_json):
 @click.option("--fail-on-regression", is_flag=True,
               help="Exit 1 if a trial that passed in RUN_A fails in RUN_B (or is missing).")
 @click.option("--markdown", "as_markdown", is_flag=True, help="A Markdown table instead of text.")
+@click.option("--by", "by", type=click.Choice(["trial", "object"]), default="trial",
+              show_default=True,
+              help="Match trials by id, or by the object their id names (NN_type__OBJECT: the "
+                   "daily libraries of two hands, which may grasp an object by different types).")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_markdown, as_json):
+def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_markdown, by,
+                as_json):
     """Compare two runs of one experiment kind trial by trial: pass/fail in each, metrics A -> B.
 
     Trials are matched by id (a library's file names), so the same library on two hands, under
-    two protocols, or before and after an edit line up. Nothing is re-run.
+    two protocols, or before and after an edit line up; with --by object, by the object a
+    daily library's file names. Nothing is re-run.
     """
     from dexgrasp.report.compare import (
         METRICS,
@@ -183,7 +189,7 @@ def compare_cmd(run_a, run_b, metrics, only_changes, fail_on_regression, as_mark
         format_comparison,
         format_comparison_markdown,
     )
-    cmp = compare_runs(run_a, run_b, metrics or METRICS)
+    cmp = compare_runs(run_a, run_b, metrics or METRICS, by=by)
     fmt = format_comparison_markdown if as_markdown else format_comparison
     click.echo(comparison_json(cmp) if as_json else fmt(cmp, only_changes=only_changes))
     if fail_on_regression:

@@ -83,3 +83,33 @@ def test_bad_input_is_one_line_and_exit_2(runs, tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "not a run directory" in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_daily_runs_of_two_hands_match_by_object(tmp_path, capsys):
+    """`--by object`: a daily library's ``NN_type__OBJECT`` trials pair by object even where the
+    two hands grasp it by different types; by id they would not pair at all."""
+    a = _run(tmp_path / "a", [("11_power_sphere__apple", True, 9.5),
+                              ("03_medium_wrap__hammer", False, 500.0),
+                              ("09_palmar_pinch__die", False, 520.0)])
+    b = _run(tmp_path / "b", [("26_sphere_4_finger__apple", False, 523.0),
+                              ("02_small_diameter__hammer", True, 1.0),
+                              ("09_palmar_pinch__die", True, 0.7)])
+    by_id = compare_runs(a, b)
+    assert by_id["counts"]["missing"] == 4 and by_id["by"] == "trial"
+    cmp = compare_runs(a, b, by="object")
+    rows = {t["trial_id"]: t for t in cmp["trials"]}
+    assert list(rows) == ["apple", "hammer", "die"]
+    assert [rows[o]["change"] for o in rows] == ["only_a", "only_b", "only_b"]
+    assert rows["hammer"]["trial_a"] == "03_medium_wrap__hammer"
+    assert rows["hammer"]["drift_mm"]["delta"] == pytest.approx(-499.0)
+    assert main(["compare", str(a), str(b), "--by", "object"]) == 0
+    out = capsys.readouterr().out
+    assert "apple (#11 -> #26)" in out and "die  " in out and "die (#" not in out
+    assert main(["compare", str(a), str(b), "--by", "objects"]) == 2
+
+
+def test_matching_by_object_refuses_two_trials_of_one_object(tmp_path):
+    a = _run(tmp_path / "a", [("11_power_sphere__apple", True, 9.5),
+                              ("13_precision_sphere__apple", False, 500.0)])
+    with pytest.raises(InputError, match="both match apple"):
+        compare_runs(a, a, by="object")

@@ -195,17 +195,28 @@ def test_every_daily_object_gets_a_listed_type():
 
 
 DAILY = sorted((LIB.parent / "daily").glob("*.yaml"))
+DAILY_OPPOSED = sorted((LIB.parent / "daily_opposed_thumb").glob("*.yaml"))
 
 
-@pytest.mark.parametrize("path", DAILY, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", DAILY + DAILY_OPPOSED,
+                         ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_every_daily_file_validates(path):
     assert validate_file(path) == []
 
 
-def test_daily_library_covers_the_daily_objects():
+@pytest.mark.parametrize("files", [DAILY, DAILY_OPPOSED], ids=["builtin", "opposed_thumb"])
+def test_daily_library_covers_the_daily_objects(files):
+    """One posture per daily object of the catalog, on each hand; every one of a grasp type
+    its catalog entry lists, with that type's expected contacts."""
+    from dexgrasp.library.feix import feix_grasp
     from dexgrasp.objects.catalog import load_catalog
-    daily = {n for n, s in load_catalog().items() if s.category == "daily"}
-    assert {p.stem.split("__")[1] for p in DAILY} == daily
+    cat = load_catalog()
+    daily = {n for n, s in cat.items() if s.category == "daily"}
+    assert {p.stem.split("__")[1] for p in files} == daily
+    for p in files:
+        post = load_posture(p)
+        assert post.feix.id in cat[post.object].feix, p.name
+        assert p.stem.split("__")[0] == feix_grasp(post.feix.id).file_stem
 
 
 def test_cli_adapt_writes_a_valid_file_and_rejects_unknown_objects(tmp_path, capsys):
@@ -216,6 +227,41 @@ def test_cli_adapt_writes_a_valid_file_and_rejects_unknown_objects(tmp_path, cap
     assert main(["plan", "adapt", "soda_cann", "--type", "1", "--out-dir", str(tmp_path),
                  "--no-tune"]) == 2
     assert "soda_can" in capsys.readouterr().err
+
+
+def test_adapting_for_another_hand_closes_its_digits_onto_the_object(tmp_path):
+    """``plan adapt --spec``: the auto-grasp closes each digit until *that* hand's links touch
+    (python-fcl, within touch_mm = 0.3 mm), and the file's header names its template."""
+    from dexgrasp.cli import main
+    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.adapt import _DIGIT_ACTS, _link_distance, _parts
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    root = Path(__file__).resolve().parents[1]
+    spec = root / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml"
+    tpl = root / "grasp_library" / "feix_opposed_thumb" / "01_large_diameter.yaml"
+    assert main(["plan", "adapt", "soda_can", "--type", "1", "--library", str(tpl.parent),
+                 "--spec", str(spec), "--out-dir", str(tmp_path), "--no-tune"]) == 0
+    path = tmp_path / "01_large_diameter__soda_can.yaml"
+    assert validate_file(path) == []
+    assert "grasp_library/feix_opposed_thumb/01_large_diameter.yaml" in path.read_text()
+    assert "# Hand: dexgrasp/hand/data/dexlink_opposed_thumb.yaml" in path.read_text()
+    assert "# Hand:" not in write_adapted(LARGE, "soda_can", tmp_path / "b").read_text()
+    data = yaml.safe_load(path.read_text())
+    kin = kinematics_from_config({"hand": {"spec": str(spec)}})
+    hc = HandCollision(kin.spec)
+    _, objs = _parts("soda_can")
+    post = load_posture(path)
+    a = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "grasp")]
+    fk = kin.forward_actuators(np.radians([a[k] for k in ACTUATOR_NAMES]))
+    closed = yaml.safe_load(data["notes"].split("per digit ")[1].split(" (1 =")[0])
+    touched = [d for d, s in closed.items() if s < 1.8]
+    assert touched and "thumb" in closed
+    for d in touched:
+        dist = min(_link_distance(hc, ln, post.hand_pose_T_object_palm @ fk[ln], objs)
+                   for ln in hc.links if ln.startswith(d + "_"))
+        assert dist <= 0.3e-3, (d, dist)
+    assert set(closed) <= set(_DIGIT_ACTS)
 
 
 def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):

@@ -8,7 +8,9 @@ neither, present in one run only) and where their configurations differ. Typical
 library on two hands (``feix_taxonomy`` against ``feix_opposed_thumb``, whose files share their
 names), one library under two protocols (``--set params.protocol=hard``), and a run before and
 after an edit, where ``dexgrasp compare --fail-on-regression`` exits 1 if a trial that passed
-in A fails in B.
+in A fails in B. With ``by="object"`` trials are matched by the object their id names
+(``NN_type__OBJECT``, the daily libraries) so two hands that grasp an object with different
+types still line up (``daily_objects`` against ``daily_opposed_thumb``).
 
 Metrics are read from each record's ``metrics`` mapping in the units the experiment reports
 them (for ``grasp_set``: ``drift_mm`` [mm], ``rotation_deg`` [deg], ``epsilon`` [-],
@@ -25,14 +27,24 @@ from dexgrasp.errors import InputError
 from dexgrasp.experiments.runner import TRIALS, config_differences, load_manifest, read_trials
 
 __all__ = ["compare_runs", "format_comparison", "format_comparison_markdown", "comparison_json",
-           "METRICS", "CHANGES"]
+           "METRICS", "CHANGES", "KEYS", "match_key"]
 
 #: metrics compared by default (``grasp_set`` records; other kinds name theirs)
 METRICS = ("drift_mm", "rotation_deg", "epsilon", "contact_margin_n", "release_shift_mm")
+#: what matches a trial of A with one of B
+KEYS = ("trial", "object")
 #: how a trial moved from run A to run B
 CHANGES = ("both", "only_a", "only_b", "neither", "missing")
 _LABEL = {"both": "pass in both", "only_a": "only in A", "only_b": "only in B",
           "neither": "in neither", "missing": "in one run only"}
+
+
+def match_key(trial_id: str, by: str = "trial") -> str:
+    """The key trials are matched by: the id itself, or with ``by="object"`` what follows its
+    ``__`` (the object, with any ``-rK`` repeat suffix; an id without ``__`` is kept)."""
+    if by not in KEYS:
+        raise InputError(f"compare: by must be one of {', '.join(KEYS)}, not {by!r}")
+    return trial_id.split("__", 1)[1] if by == "object" and "__" in trial_id else trial_id
 
 
 def _load(run_dir) -> tuple[dict, dict, dict]:
@@ -62,25 +74,36 @@ def _state(rec) -> str:
     return "pass" if rec.get("passed") is True else "fail"
 
 
-def compare_runs(run_a, run_b, metrics=METRICS) -> dict:
+def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
     """Compare two run directories trial by trial (see the module docstring)::
 
         {"a": {dir, experiment, name, hand_spec, protocol, git_commit, trials, planned,
-               passed}, "b": {...}, "config_differences": [dotted keys],
-         "counts": {change: n}, "metrics": [names],
-         "trials": [{trial_id, a, b, change, reason_a, reason_b,
+               passed}, "b": {...}, "by": "trial" | "object", "config_differences": [dotted
+         keys], "counts": {change: n}, "metrics": [names],
+         "trials": [{trial_id, trial_a, trial_b, a, b, change, reason_a, reason_b,
                      <metric>: {a, b, delta}}]}
 
-    Trials are in A's planned order, then those only B has. Raises InputError if either is
-    not a run directory or the two are of different experiment kinds.
+    ``trial_id`` is the match key (:func:`match_key`); ``trial_a``/``trial_b`` the ids in each
+    run (None where missing). Trials are in A's planned order, then those only B has. Raises
+    InputError if either is not a run directory, the two are of different experiment kinds,
+    or two trials of one run share a key.
     """
     ma, ia, ta = _load(run_a)
     mb, ib, tb = _load(run_b)
     if ia["experiment"] != ib["experiment"]:
         raise InputError(f"cannot compare a {ia['experiment']} run ({run_a}) with a "
                          f"{ib['experiment']} run ({run_b})")
-    order = list(dict.fromkeys([*(ma.get("trial_ids") or []), *ta,
-                                *(mb.get("trial_ids") or []), *tb]))
+    ids = {}
+    for tag, run, m, t in (("a", run_a, ma, ta), ("b", run_b, mb, tb)):
+        ids[tag] = {}
+        for tid in dict.fromkeys([*(m.get("trial_ids") or []), *t]):
+            key = match_key(tid, by)
+            if ids[tag].setdefault(key, tid) != tid:
+                raise InputError(f"compare --by {by}: trials {ids[tag][key]} and {tid} of "
+                                 f"{run} both match {key}")
+    ta = {k: ta.get(tid) for k, tid in ids["a"].items()}
+    tb = {k: tb.get(tid) for k, tid in ids["b"].items()}
+    order = list(dict.fromkeys([*ids["a"], *ids["b"]]))
     counts = dict.fromkeys(CHANGES, 0)
     rows = []
     for tid in order:
@@ -93,7 +116,8 @@ def compare_runs(run_a, run_b, metrics=METRICS) -> dict:
                       (False, True): "only_b", (False, False): "neither"}[
                           (sa == "pass", sb == "pass")]
         counts[change] += 1
-        row = {"trial_id": tid, "a": sa, "b": sb, "change": change,
+        row = {"trial_id": tid, "trial_a": ids["a"].get(tid), "trial_b": ids["b"].get(tid),
+               "a": sa, "b": sb, "change": change,
                "reason_a": (ra or {}).get("reason"), "reason_b": (rb or {}).get("reason")}
         for k in metrics:
             va, vb = _number(ra, k), _number(rb, k)
@@ -101,7 +125,7 @@ def compare_runs(run_a, run_b, metrics=METRICS) -> dict:
                       "delta": None if va is None or vb is None else vb - va}
         rows.append(row)
     diffs = [k for k, _, _ in config_differences(ma.get("config"), mb.get("config"))]
-    return {"a": ia, "b": ib, "config_differences": diffs, "counts": counts,
+    return {"a": ia, "b": ib, "by": by, "config_differences": diffs, "counts": counts,
             "metrics": list(metrics), "trials": rows}
 
 
@@ -127,6 +151,15 @@ def _shown(cmp: dict, only_changes: bool):
             if not (only_changes and t["change"] in ("both", "neither"))]
 
 
+def _label(t: dict) -> str:
+    """A row's name: its key, and where the two runs' ids differ (matched by object) the
+    grasp type number of each, ``A -> B``."""
+    a, b = t.get("trial_a"), t.get("trial_b")
+    if not a or not b or a == b:
+        return t["trial_id"]
+    return f"{t['trial_id']} (#{a.split('_', 1)[0]} -> #{b.split('_', 1)[0]})"
+
+
 def _moves(cmp: dict, sep: str) -> str:
     return sep.join(f"{_LABEL[k]} {cmp['counts'][k]}" for k in CHANGES)
 
@@ -137,14 +170,14 @@ def format_comparison(cmp: dict, *, only_changes: bool = False) -> str:
     lines = [f"{tag.upper()}: {_run_line(cmp[tag])}" for tag in ("a", "b")]
     lines.append("configs differ in: " + (", ".join(cmp["config_differences"]) or "nothing"))
     lines.append(_moves(cmp, " | "))
-    width = max([len(t["trial_id"]) for t in cmp["trials"]] + [5])
+    width = max([len(_label(t)) for t in cmp["trials"]] + [5])
     lines += ["", f"{'trial':<{width}}  {'A':<5} {'B':<5} " + "  ".join(
         f"{m + ' A -> B':>22}" for m in cmp["metrics"])]
     for t in _shown(cmp, only_changes):
         cells = "  ".join(f"{_fmt(t[m]['a']) + ' -> ' + _fmt(t[m]['b']):>22}"
                           for m in cmp["metrics"])
         mark = f"  {_MARK[t['change']]}" if t["change"] in _MARK else ""
-        lines.append(f"{t['trial_id']:<{width}}  {t['a']:<5} {t['b']:<5} {cells}{mark}")
+        lines.append(f"{_label(t):<{width}}  {t['a']:<5} {t['b']:<5} {cells}{mark}")
     return "\n".join(lines)
 
 
@@ -160,7 +193,7 @@ def format_comparison_markdown(cmp: dict, *, only_changes: bool = False) -> str:
               + " |", "|---|---|---|" + "---|" * len(cmp["metrics"])]
     for t in _shown(cmp, only_changes):
         mark = f" {_MARK[t['change']]}" if t["change"] in _MARK else ""
-        lines.append(f"| {t['trial_id']} | {t['a']} | {t['b']}{mark} | " + " | ".join(
+        lines.append(f"| {_label(t)} | {t['a']} | {t['b']}{mark} | " + " | ".join(
             f"{_fmt(t[m]['a'])} -> {_fmt(t[m]['b'])}" for m in cmp["metrics"]) + " |")
     return "\n".join(lines)
 
