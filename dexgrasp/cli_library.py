@@ -19,15 +19,8 @@ __all__ = ["library_group"]
 
 
 def _rel(path: Path) -> str:
-    """``path`` relative to the repository (or the working directory) when inside it."""
-    from dexgrasp.library.posture import library_dir
-    p = Path(path).resolve()
-    for root in (library_dir().parents[1], Path.cwd()):
-        try:
-            return str(p.relative_to(root))
-        except ValueError:
-            continue
-    return str(p)
+    from dexgrasp.library.posture import repo_relative
+    return repo_relative(path)
 
 
 def _rpy_deg(R) -> list[float]:

@@ -207,7 +207,7 @@ def test_every_daily_file_validates(path):
 @pytest.mark.parametrize("files", [DAILY, DAILY_OPPOSED], ids=["builtin", "opposed_thumb"])
 def test_daily_library_covers_the_daily_objects(files):
     """One posture per daily object of the catalog, on each hand; every one of a grasp type
-    its catalog entry lists, with that type's expected contacts."""
+    its catalog entry lists, in a file named after that type."""
     from dexgrasp.library.feix import feix_grasp
     from dexgrasp.objects.catalog import load_catalog
     cat = load_catalog()

@@ -49,7 +49,7 @@ __all__ = ["STAGES", "REQUIRED_STAGES", "SCHEMA_COMMENT", "POSTURE_SCHEMA", "Lib
            "PostureKeyframe", "ContactGroup", "digit_of", "Posture", "library_dir",
            "actuator_limits_deg", "posture_files", "validate_file", "validate_paths",
            "load_posture", "load_library", "find_posture", "hand_pose_matrix",
-           "hand_pose_mapping"]
+           "hand_pose_mapping", "repo_relative"]
 
 _LIMIT_TOL_DEG = 1e-6  # slack on the actuator-range check [deg] (round-off of rad <-> deg)
 
@@ -208,6 +208,18 @@ def hand_pose_mapping(T_object_palm) -> dict:
 def library_dir() -> Path:
     """The repository's ``grasp_library/feix`` folder."""
     return Path(__file__).resolve().parents[2] / "grasp_library" / "feix"
+
+
+def repo_relative(path) -> str:
+    """``path`` relative to the repository (or the working directory) when inside it, else
+    absolute (for listings and generated file headers)."""
+    p = Path(path).resolve()
+    for root in (library_dir().parents[1], Path.cwd()):
+        try:
+            return p.relative_to(root).as_posix()
+        except ValueError:
+            continue
+    return str(p)
 
 
 def _known_objects() -> tuple[str, ...]:

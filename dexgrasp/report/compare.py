@@ -42,8 +42,6 @@ _LABEL = {"both": "pass in both", "only_a": "only in A", "only_b": "only in B",
 def match_key(trial_id: str, by: str = "trial") -> str:
     """The key trials are matched by: the id itself, or with ``by="object"`` what follows its
     ``__`` (the object, with any ``-rK`` repeat suffix; an id without ``__`` is kept)."""
-    if by not in KEYS:
-        raise InputError(f"compare: by must be one of {', '.join(KEYS)}, not {by!r}")
     return trial_id.split("__", 1)[1] if by == "object" and "__" in trial_id else trial_id
 
 
@@ -88,6 +86,8 @@ def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
     InputError if either is not a run directory, the two are of different experiment kinds,
     or two trials of one run share a key.
     """
+    if by not in KEYS:
+        raise InputError(f"compare: by must be one of {', '.join(KEYS)}, not {by!r}")
     ma, ia, ta = _load(run_a)
     mb, ib, tb = _load(run_b)
     if ia["experiment"] != ib["experiment"]:
