@@ -247,6 +247,61 @@ def plan_pad(files, dst_spec, seed, extra, write, as_json):
                                 f"{fit.opposition_gap:.2f}"))
 
 
+@plan_group.command("wrap")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description to plan for (default: the built-in hand).")
+@click.option("--offsets-mm", default="-12,-6,0,6,12", show_default=True,
+              help="Palm shifts tried along each of its axes [mm], comma-separated.")
+@click.option("--squeeze-deg", default=10.0, show_default=True, type=click.FloatRange(0, 40),
+              help="How far the squeeze closes each digit that touches past contact [deg].")
+@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--write", is_flag=True, help="Write the planned grasp into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_wrap(files, dst_spec, offsets_mm, squeeze_deg, seed, write, as_json):
+    """Plan the wrap (power) grasp of POSTURE_FILE... afresh, GraspIt!-style: the palm,
+    in the posture's orientation, moved over a grid of offsets in its own frame (onto the
+    object when a contact group lists the palm), the thumb's abduction over its range, and at
+    each placement every contact digit closed from open until its links touch the object
+    (a link on the object stops its own actuator and those proximal to it; kinematic,
+    python-fcl). The placement that meets the most expected-contact groups, then has the
+    largest Ferrari-Canny epsilon of its contacts, and whose approach clears the object wins.
+
+    Reports per file the groups met, epsilon, the contact links, the palm shift [mm], the
+    thumb abduction [deg] and the worst penetration [mm]. Judge the result with `dexgrasp
+    library check`; `dexgrasp plan tune` then squeezes it from where the digits stall. A file
+    for which no placement closes a grasp with a clear approach is reported and left as it
+    is, and the command exits 1. See dexgrasp.grasping.wrap."""
+    from dexgrasp.grasping.wrap import synthesize_wrap_grasp
+    try:
+        offsets = tuple(float(v) for v in offsets_mm.split(",") if v.strip())
+    except ValueError:
+        raise click.BadParameter(f"not a comma-separated list of numbers: {offsets_mm!r}",
+                                 param_hint="--offsets-mm") from None
+    if not offsets:
+        raise click.BadParameter("give at least one offset", param_hint="--offsets-mm")
+    def solve(data, dst, hc):
+        try:
+            return synthesize_wrap_grasp(data, dst, hc, offsets_mm=offsets,
+                                         squeeze_deg=squeeze_deg, seed=seed)
+        except ValueError as exc:        # no grasp found: report it, go on with the next file
+            return data, str(exc)
+
+    rows = _resolve_files(
+        files, dst_spec, write, as_json, solve,
+        lambda fit: {"error": fit} if isinstance(fit, str) else fit._asdict(),
+        lambda fit: (f"no grasp: {fit}" if isinstance(fit, str) else
+                     f"{fit.groups_met}/{fit.groups} contact groups met "
+                                f"({', '.join(fit.contact_links)}), epsilon {fit.epsilon:g}, "
+                                f"palm shift {list(fit.palm_shift_mm)} mm, thumb_abd "
+                                f"{fit.thumb_abd_deg:g} deg, penetration "
+                                f"{fit.penetration_mm:g} mm, approach clearance "
+                                f"{fit.approach_min_mm:g} mm ({fit.closed} of "
+                                f"{fit.placements} placements closed)"))
+    if any("error" in r for r in rows):
+        raise SystemExit(1)
+
+
 @plan_group.command("settle")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option("--protocol", default="dexgrasp", show_default=True,
