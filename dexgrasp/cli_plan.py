@@ -247,18 +247,32 @@ def plan_pad(files, dst_spec, seed, extra, write, as_json):
                                 f"{fit.opposition_gap:.2f}"))
 
 
+def _number_list(text: str, option: str) -> tuple[float, ...]:
+    """A comma-separated option value as numbers (a usage error, exit 2, if it is not)."""
+    try:
+        out = tuple(float(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise click.BadParameter(f"not a comma-separated list of numbers: {text!r}",
+                                 param_hint=option) from None
+    if not out:
+        raise click.BadParameter("give at least one number", param_hint=option)
+    return out
+
+
 @plan_group.command("wrap")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to plan for (default: the built-in hand).")
 @click.option("--offsets-mm", default="-12,-6,0,6,12", show_default=True,
               help="Palm shifts tried along each of its axes [mm], comma-separated.")
+@click.option("--yaw-deg", default="0", show_default=True,
+              help="Turns of the palm about its normal through the object's centroid tried "
+                   "[deg], comma-separated (each with the whole grid of offsets).")
 @click.option("--squeeze-deg", default=10.0, show_default=True, type=click.FloatRange(0, 40),
               help="How far the squeeze closes each digit that touches past contact [deg].")
-@click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--write", is_flag=True, help="Write the planned grasp into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_wrap(files, dst_spec, offsets_mm, squeeze_deg, seed, write, as_json):
+def plan_wrap(files, dst_spec, offsets_mm, yaw_deg, squeeze_deg, write, as_json):
     """Plan the wrap (power) grasp of POSTURE_FILE... afresh, GraspIt!-style: the palm,
     in the posture's orientation, moved over a grid of offsets in its own frame (onto the
     object when a contact group lists the palm), the thumb's abduction over its range, and at
@@ -273,17 +287,12 @@ def plan_wrap(files, dst_spec, offsets_mm, squeeze_deg, seed, write, as_json):
     for which no placement closes a grasp with a clear approach is reported and left as it
     is, and the command exits 1. See dexgrasp.grasping.wrap."""
     from dexgrasp.grasping.wrap import synthesize_wrap_grasp
-    try:
-        offsets = tuple(float(v) for v in offsets_mm.split(",") if v.strip())
-    except ValueError:
-        raise click.BadParameter(f"not a comma-separated list of numbers: {offsets_mm!r}",
-                                 param_hint="--offsets-mm") from None
-    if not offsets:
-        raise click.BadParameter("give at least one offset", param_hint="--offsets-mm")
+    offsets = _number_list(offsets_mm, "--offsets-mm")
+    yaws = _number_list(yaw_deg, "--yaw-deg")
     def solve(data, dst, hc):
         try:
-            return synthesize_wrap_grasp(data, dst, hc, offsets_mm=offsets,
-                                         squeeze_deg=squeeze_deg, seed=seed)
+            return synthesize_wrap_grasp(data, dst, hc, offsets_mm=offsets, yaw_deg=yaws,
+                                         squeeze_deg=squeeze_deg)
         except ValueError as exc:        # no grasp found: report it, go on with the next file
             return data, str(exc)
 
@@ -293,7 +302,8 @@ def plan_wrap(files, dst_spec, offsets_mm, squeeze_deg, seed, write, as_json):
         lambda fit: (f"no grasp: {fit}" if isinstance(fit, str) else
                      f"{fit.groups_met}/{fit.groups} contact groups met "
                                 f"({', '.join(fit.contact_links)}), epsilon {fit.epsilon:g}, "
-                                f"palm shift {list(fit.palm_shift_mm)} mm, thumb_abd "
+                                f"palm shift {list(fit.palm_shift_mm)} mm, turned "
+                                f"{fit.yaw_deg:g} deg, thumb_abd "
                                 f"{fit.thumb_abd_deg:g} deg, penetration "
                                 f"{fit.penetration_mm:g} mm, approach clearance "
                                 f"{fit.approach_min_mm:g} mm ({fit.closed} of "

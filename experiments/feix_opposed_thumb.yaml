@@ -3,7 +3,8 @@
 # same default protocol as experiments/feix_taxonomy.yaml, postures from
 # grasp_library/feix_opposed_thumb, ported from grasp_library/feix (the 15 pad types by
 # `dexgrasp plan thumb`, `plan pad` and `plan tune --spec`; the 18 palm and side types by
-# `plan thumb` alone, some then `plan tune --spec` or `plan approach --spec`; recipe in
+# `plan thumb` alone, some then `plan tune --spec` or `plan approach --spec`; #11 re-planned by
+# `plan wrap --spec`; recipe in
 # grasp_library/README.md). Compare type by type with feix_taxonomy (the built-in hand).
 experiment: grasp_set
 name: feix_opposed_thumb

@@ -132,3 +132,21 @@ def test_cli_wrap_json_write_and_bad_offsets(tmp_path):
     load_posture(f)
     from dexgrasp.cli import main
     assert main(["plan", "wrap", str(f), "--offsets-mm", "a,b"]) == 2
+
+
+def test_turning_the_palm_about_its_normal_keeps_the_object_where_the_palm_faces_it():
+    """_turned: a turn about the palm normal through c leaves c's distance from the palm
+    plane and from the palm origin as they were, keeps the normal, and two turns add."""
+    from dexgrasp.grasping.wrap import _turned
+    rng = np.random.default_rng(0)
+    T = hand_pose_matrix({"position_mm": [-50.0, 10.0, -70.0], "rpy_deg": [10.0, -20.0, 30.0]})
+    c = rng.normal(size=3) * 0.01
+    T1 = _turned(T, c, 25.0)
+    for Tx in (T, T1):
+        assert np.allclose(Tx[:3, :3].T @ Tx[:3, :3], np.eye(3), atol=1e-12)
+    local = lambda Tx: np.linalg.solve(Tx, np.append(c, 1.0))[:3]   # noqa: E731
+    assert local(T1)[0] == pytest.approx(local(T)[0], abs=1e-12)
+    assert np.linalg.norm(local(T1)) == pytest.approx(np.linalg.norm(local(T)), abs=1e-12)
+    assert np.allclose(T1[:3, 0], T[:3, 0], atol=1e-12)
+    assert np.allclose(_turned(T1, c, 15.0), _turned(T, c, 40.0), atol=1e-12)
+    assert np.allclose(_turned(T, c, 0.0), T)

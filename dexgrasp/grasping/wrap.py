@@ -40,6 +40,7 @@ in mm and degrees, radians and metres inside.
 from __future__ import annotations
 
 import copy
+import itertools
 from typing import NamedTuple
 
 import numpy as np
@@ -67,7 +68,8 @@ class WrapFit(NamedTuple):
     palm shift in its own frame [mm] from the file's pose, the thumb abduction [deg], the
     worst hand-object penetration [mm], how many placements were tried and closed, the
     rank of the one chosen among them by score (0 = the best; a better one whose approach
-    cannot be cleared is passed over) and its approach's least clearance [mm]."""
+    cannot be cleared is passed over), its approach's least clearance [mm] and the palm's
+    turn about its normal through the object's centroid [deg]."""
 
     groups_met: int
     groups: int
@@ -80,6 +82,7 @@ class WrapFit(NamedTuple):
     closed: int
     rank: int = 0
     approach_min_mm: float = 0.0
+    yaw_deg: float = 0.0
 
 
 class _Object:
@@ -151,6 +154,21 @@ def _place_palm(obj, T, gap_m, max_m=0.08):
         if abs(moved) > max_m:
             return None
     return T if abs(obj.distance("palm", T) - gap_m) < 0.05e-3 else None
+
+
+def _turned(T, c, yaw_deg):
+    """``T`` (palm in the object frame) turned by ``yaw_deg`` about the line through ``c``
+    along its own palm normal (+x)."""
+    if yaw_deg == 0.0:
+        return T.copy()
+    n = T[:3, 0]
+    a = np.radians(yaw_deg)
+    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    Rn = np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K     # Rodrigues
+    out = np.eye(4)
+    out[:3, :3] = Rn @ T[:3, :3]
+    out[:3, 3] = c + Rn @ (T[:3, 3] - c)
+    return out
 
 
 def _retreat(obj, T, P, links, clear_m, max_m=0.015):
@@ -228,11 +246,13 @@ def synthesize_wrap_grasp(data: dict, kin, hc=None, *, offsets_mm=(-12, -6, 0, 6
                           thumb_abd_deg=None, palm_gap_mm: float | None = None,
                           clear_mm: float | None = None, touch_mm: float = 0.5,
                           step_deg: float = 2.0, squeeze_deg: float = 10.0, mu: float = 0.8,
-                          seed: int = 0, max_approach_tries: int = 40):
+                          seed: int = 0, max_approach_tries: int = 40, yaw_deg=(0.0,)):
     """``data`` with a new wrap grasp (module docstring). ``thumb_abd_deg``: the thumb
     abductions tried (default: the posture's own and five across its range, when the thumb
-    is a contact digit). ``seed`` seeds the epsilon's random search where it needs one.
-    Returns ``(new data, WrapFit)``; raises ValueError when no placement closes."""
+    is a contact digit). ``yaw_deg``: turns of the palm about its normal through the
+    object's centroid tried [deg] (each then with the grid). The search is a grid and draws
+    nothing at random (``seed`` is kept for the planners' common call). Returns ``(new data,
+    WrapFit)``; raises ValueError when no placement closes."""
     from dexgrasp.grasping.approach import (
         DEFAULT_MARGIN_MM,
         PALM_MARGIN_MM,
@@ -264,57 +284,57 @@ def synthesize_wrap_grasp(data: dict, kin, hc=None, *, offsets_mm=(-12, -6, 0, 6
         return hc.check({n: P[n] for n in hc.links}, pairs=pairs,
                         min_depth=PEN_TOL_MM * 1e-3)
 
-    R = T_op[:3, :3]
     xs = (0.0,) if uses_palm else offsets_mm
     cands, tried, closed = [], 0, 0
-    for dx in xs:
-        for dy in offsets_mm:
-            for dz in offsets_mm:
-                T = T_op.copy()
-                T[:3, 3] = T_op[:3, 3] + R @ (np.array([dx, dy, dz], float) * 1e-3)
-                if uses_palm:
-                    T = _place_palm(obj, T, palm_gap_mm * 1e-3)
-                    if T is None:
-                        continue
-                for tabd in thumb_abd_deg:
-                    tried += 1
-                    start = dict(grasp0)
-                    start["thumb_abd"] = float(tabd)
-                    for d in digits:
+    for yaw, dx in itertools.product(yaw_deg, xs):
+        T_y = _turned(T_op, obj.centroid, float(yaw))
+        R = T_y[:3, :3]
+        for dy, dz in itertools.product(offsets_mm, offsets_mm):
+            T = T_y.copy()
+            T[:3, 3] = T_y[:3, 3] + R @ (np.array([dx, dy, dz], float) * 1e-3)
+            if uses_palm:
+                T = _place_palm(obj, T, palm_gap_mm * 1e-3)
+                if T is None:
+                    continue
+            for tabd in thumb_abd_deg:
+                tried += 1
+                start = dict(grasp0)
+                start["thumb_abd"] = float(tabd)
+                for d in digits:
+                    for act, _ in DIGIT_CHAINS[d]:
+                        start[act] = float(min(pre[act], grasp0[act]))
+                P = kin.forward_actuators(np.radians([start[k] for k in ACTUATOR_NAMES]))
+                for d in digits:      # a digit whose pregrasp overlaps the object opens
+                    dl = [ln for _, lns in DIGIT_CHAINS[d] for ln in lns]
+                    if min(obj.distance(ln, T @ P[ln]) for ln in dl) < clear_mm * 1e-3:
                         for act, _ in DIGIT_CHAINS[d]:
-                            start[act] = float(min(pre[act], grasp0[act]))
-                    P = kin.forward_actuators(np.radians([start[k] for k in ACTUATOR_NAMES]))
-                    for d in digits:      # a digit whose pregrasp overlaps the object opens
-                        dl = [ln for _, lns in DIGIT_CHAINS[d] for ln in lns]
-                        if min(obj.distance(ln, T @ P[ln]) for ln in dl) < clear_mm * 1e-3:
-                            for act, _ in DIGIT_CHAINS[d]:
-                                start[act] = float(lim[act][0])
-                    P = kin.forward_actuators(np.radians([start[k] for k in ACTUATOR_NAMES]))
-                    if self_pairs(P):
-                        continue
-                    Tc = _retreat(obj, T, P, [ln for ln in hc.links if ln != "palm"],
-                                  clear_mm * 1e-3)
-                    if Tc is None:
-                        continue
-                    a, P, dist = _auto_grasp(kin, obj, Tc, start, digits, lim, touch_mm * 1e-3,
-                                             step_deg, self_pairs)
-                    closed += 1
-                    if uses_palm:
-                        dist["palm"] = obj.distance("palm", Tc @ P["palm"]) - palm_gap_mm * 1e-3
-                    touching = sorted(ln for ln, dv in dist.items() if dv <= touch_mm * 1e-3)
-                    met = sum(g.unmet(touching) is None for g in groups)
-                    pts, nrm = [], []
-                    for ln in touching:
-                        q, nv = obj.witness(ln, T @ P[ln])
-                        pts.append(q)
-                        nrm.append(nv)
-                    eps = 0.0
-                    if len(pts) >= 2:
-                        m = contacts_from_points(pts, nrm)
-                        eps = float(ferrari_canny_l1(m.points, m.normals, mu, obj.centroid))
-                    key = (met, round(eps, 4), len(touching))
-                    cands.append((key, Tc, a, start, touching, (dx, dy, dz), float(tabd),
-                                  max(0.0, -min(dist.values()))))
+                            start[act] = float(lim[act][0])
+                P = kin.forward_actuators(np.radians([start[k] for k in ACTUATOR_NAMES]))
+                if self_pairs(P):
+                    continue
+                Tc = _retreat(obj, T, P, [ln for ln in hc.links if ln != "palm"],
+                              clear_mm * 1e-3)
+                if Tc is None:
+                    continue
+                a, P, dist = _auto_grasp(kin, obj, Tc, start, digits, lim, touch_mm * 1e-3,
+                                         step_deg, self_pairs)
+                closed += 1
+                if uses_palm:
+                    dist["palm"] = obj.distance("palm", Tc @ P["palm"]) - palm_gap_mm * 1e-3
+                touching = sorted(ln for ln, dv in dist.items() if dv <= touch_mm * 1e-3)
+                met = sum(g.unmet(touching) is None for g in groups)
+                pts, nrm = [], []
+                for ln in touching:
+                    q, nv = obj.witness(ln, Tc @ P[ln])
+                    pts.append(q)
+                    nrm.append(nv)
+                eps = 0.0
+                if len(pts) >= 2:
+                    m = contacts_from_points(pts, nrm)
+                    eps = float(ferrari_canny_l1(m.points, m.normals, mu, obj.centroid))
+                key = (met, round(eps, 4), len(touching))
+                cands.append((key, Tc, a, start, touching, (dx, dy, dz, yaw), float(tabd),
+                              max(0.0, -min(dist.values()))))
     if not cands:
         raise ValueError("no placement of the palm closes a collision-free grasp")
     cands.sort(key=lambda c: c[0], reverse=True)
@@ -335,13 +355,16 @@ def synthesize_wrap_grasp(data: dict, kin, hc=None, *, offsets_mm=(-12, -6, 0, 6
                          f"(the best one's approach comes too close with {worst})")
     (met, eps, _), T, a, start, touching, shift, tabd, pen = cand
     fit = WrapFit(int(met), len(groups), float(eps), tuple(touching),
-                  tuple(round(float(v), 1) for v in shift), round(tabd, 2),
-                  round(pen * 1e3, 3), tried, closed, rank, round(fix.after.min_mm, 2))
+                  tuple(round(float(v), 1) for v in shift[:3]), round(tabd, 2),
+                  round(pen * 1e3, 3), tried, closed, rank, round(fix.after.min_mm, 2),
+                  round(float(shift[3]), 2))
     feix = data.get("feix", {})
     cleared["notes"] = (
         f"Feix #{feix.get('id')} {feix.get('name')}: wrap grasp planned by `dexgrasp plan "
-        f"wrap` (kinematic auto-grasp, python-fcl): palm moved {list(fit.palm_shift_mm)} mm "
-        f"in its frame{' and onto the object' if uses_palm else ''}, thumb_abd "
+        f"wrap` (kinematic auto-grasp, python-fcl): palm "
+        f"{f'turned {fit.yaw_deg:g} deg about its normal, ' if fit.yaw_deg else ''}moved "
+        f"{list(fit.palm_shift_mm)} mm in its frame{' and onto the object' if uses_palm else ''}"
+        f", thumb_abd "
         f"{fit.thumb_abd_deg:g} deg; {fit.groups_met} of {fit.groups} contact groups met by "
         f"{', '.join(touching)}; epsilon {fit.epsilon:g} (L1, mu {mu:g}); worst penetration "
         f"{fit.penetration_mm:g} mm; approach clearance {fit.approach_min_mm:g} mm "
