@@ -406,12 +406,11 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, hea
     (keeping the file's leading comments through ``header``, default :func:`_header`)."""
     from pathlib import Path
 
-    import yaml
-
     from dexgrasp.errors import InputError
     from dexgrasp.grasping.check import _hand_collision
     from dexgrasp.grasping.plan import _header, dump_posture_text
     from dexgrasp.library.posture import load_posture
+    from dexgrasp.yamlio import safe_load
     for f in files:
         load_posture(f)
     dst = _kin(dst_spec)
@@ -420,11 +419,11 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, hea
     for f in files:
         text = Path(f).read_text()
         try:
-            new, fit = solve(yaml.safe_load(text), dst, hc)
+            new, fit = solve(safe_load(text), dst, hc)
         except ValueError as exc:          # e.g. no thumb and finger to plan a pad grasp for
             raise InputError(f"{f}: {exc}") from None
         rows.append({"file": f, **to_json(fit)})
-        write_f = write and new != yaml.safe_load(text)    # an unchanged file is not rewritten
+        write_f = write and new != safe_load(text)    # an unchanged file is not rewritten
         if write_f:
             Path(f).write_text(dump_posture_text(new, (header or _header)(text)))
             load_posture(f)

@@ -7,6 +7,7 @@ key path (a tuple of keys and list indices) to its 1-based line, so that validat
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -15,7 +16,27 @@ import yaml
 
 from dexgrasp.errors import SpecError
 
-__all__ = ["Located", "load_yaml", "loads_yaml", "path_str"]
+__all__ = ["Located", "Loader", "load_yaml", "loads_yaml", "path_str", "safe_load"]
+
+
+class Loader(yaml.SafeLoader):
+    """PyYAML's safe loader, with YAML 1.2's floats: ``1e-12`` and ``5E3`` are numbers (YAML
+    1.1, which PyYAML follows, reads an exponent without a dot as a string)."""
+
+
+Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                  |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                  |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                  |[-+]?\.(?:inf|Inf|INF)
+                  |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."))
+
+
+def safe_load(text):
+    """``yaml.safe_load`` with :class:`Loader` (YAML 1.2 floats)."""
+    return yaml.load(text, Loader=Loader)
 
 
 @dataclass
@@ -52,7 +73,7 @@ def _walk(node, path, lines):
     if isinstance(node, yaml.MappingNode):
         out = {}
         for k, v in node.value:
-            key = yaml.safe_load(yaml.serialize(k)) if not isinstance(k, yaml.ScalarNode) else \
+            key = safe_load(yaml.serialize(k)) if not isinstance(k, yaml.ScalarNode) else \
                 _scalar(k)
             if key in out:
                 raise SpecError(f"duplicate key '{key}'", line=k.start_mark.line + 1,
@@ -66,14 +87,14 @@ def _walk(node, path, lines):
 
 
 def _scalar(node):
-    return yaml.SafeLoader(yaml.serialize(node)).get_single_data() if node.tag != \
+    return Loader(yaml.serialize(node)).get_single_data() if node.tag != \
         "tag:yaml.org,2002:str" else node.value
 
 
 def loads_yaml(text: str, file: str = "<string>") -> Located:
     """Parse YAML text; a syntax error becomes a :class:`SpecError` with its line."""
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=Loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark else None

@@ -113,3 +113,20 @@ def test_matching_by_object_refuses_two_trials_of_one_object(tmp_path):
                               ("13_precision_sphere__apple", False, 500.0)])
     with pytest.raises(InputError, match="both match apple"):
         compare_runs(a, a, by="object")
+
+
+def test_a_comparison_says_when_the_runs_were_on_different_machines(runs, capsys):
+    """Manifests that record versions and the CPU: a differing numpy version or SIMD set is
+    named (text and JSON); a run compared with itself names nothing."""
+    a, b = runs
+    for path, numpy_v, simd in ((a, "2.4.6", ["AVX2", "AVX512F"]), (b, "2.4.6", ["AVX2"])):
+        m = json.loads((path / "manifest.json").read_text())
+        m.update(versions={"numpy": numpy_v, "pybullet": "3.2.7"}, python="3.11.7",
+                 cpu={"model": "EPYC", "numpy_simd": simd})
+        (path / "manifest.json").write_text(json.dumps(m))
+    assert compare_runs(a, b)["environment_differences"] == ["cpu.numpy_simd"]
+    assert compare_runs(a, a)["environment_differences"] == []
+    assert main(["compare", str(a), str(b)]) == 0
+    assert "machines differ in: cpu.numpy_simd" in capsys.readouterr().out
+    assert main(["compare", str(a), str(a)]) == 0
+    assert "machines differ" not in capsys.readouterr().out

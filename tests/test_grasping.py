@@ -306,18 +306,21 @@ def test_a_lost_object_is_pictured_before_release(pinch):
 
 
 def test_release_shift_tells_a_staged_pinch_from_one_the_object_falls_into():
-    """Two palmar pinches of the coin that both end on the thumb and index pads. The jammed one
-    (tests/data, a full-protocol pass of 2026-12-18 that was not shipped) curls its middle finger
-    into the fixed coin during the grasp stage; when the fixture lets go the coin jumps into the
-    pinch (>10 mm). The library's file places the coin where that pinch holds it and keeps the
-    middle finger away: the coin stays where the squeeze left it (<3 mm). The shift is the
-    object's displacement in the palm frame from release to the end of the settle."""
+    """Two palmar pinches of the coin that both squeeze it between the thumb and index pads. The
+    jammed one (tests/data, a full-protocol pass of 2026-12-18 on that day's machine) curls its
+    middle finger into the fixed coin during the grasp stage; when the fixture lets go the coin
+    jumps (>10 mm): into the pinch on that machine, out of the hand on a CPU whose numpy
+    rounds a few last bits differently (2026-12-20), so where it lands is not asserted. The
+    library's file places the coin where that pinch holds it and keeps the middle finger away:
+    the coin stays where the squeeze left it (<3 mm) and on the pads. The shift is the object's
+    displacement in the palm frame from release to the end of the settle."""
     jammed = Path(__file__).parent / "data" / "palmar_pinch_jammed_2026-12-18" / PINCH.name
     a = check_posture(load_posture(jammed), "dexgrasp")
     b = check_posture(load_posture(library_dir() / PINCH.name), "dexgrasp")
     for res in (a, b):
-        assert {"thumb_distal", "index_distal"} <= set(res.contact_links)
+        assert {"thumb_distal", "index_distal"} <= set(res.squeeze_contact_links)
         assert res.release_rotation_deg is not None and res.release_rotation_deg >= 0.0
+    assert {"thumb_distal", "index_distal"} <= set(b.contact_links)
     assert a.squeeze_contact_links.get("middle_middle", 0.0) > 5.0   # jammed on the coin
     assert "middle_middle" not in b.squeeze_contact_links
     assert a.release_shift_mm > 10.0 > 3.0 > b.release_shift_mm

@@ -85,6 +85,37 @@ def test_generated_files_are_not_stale():
     assert check_generated() == []
 
 
+def _obj_text(V, F):
+    return "".join(f"v {x:.9g} {y:.9g} {z:.9g}\n" for x, y, z in V) + \
+        "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in F)
+
+
+def test_staleness_ignores_a_coplanar_facet_triangulated_the_other_way():
+    """A box's +z square split along either diagonal is the same surface (qhull may pick
+    either, by the last bits of its input); a moved vertex or a face across the box's inside
+    is not."""
+    from dexgrasp.objects.generate import _same_mesh
+
+    box = trimesh.creation.box(extents=(0.02, 0.03, 0.04))
+    V, F = np.asarray(box.vertices), np.asarray(box.faces).copy()
+    top = [i for i, f in enumerate(F) if np.allclose(V[f][:, 2], 0.02)]
+    assert len(top) == 2
+    quad = sorted(set(F[top[0]]) | set(F[top[1]]))
+    shared = sorted(set(F[top[0]]) & set(F[top[1]]))
+    other = [i for i in quad if i not in shared]
+    flipped = F.copy()
+    flipped[top[0]] = [other[0], shared[0], other[1]]
+    flipped[top[1]] = [other[1], shared[1], other[0]]
+    assert not np.array_equal(np.sort(flipped, axis=1), np.sort(F, axis=1))
+    assert _same_mesh(_obj_text(V, F), _obj_text(V, flipped))
+    moved = V.copy()
+    moved[0] += 1e-4
+    assert not _same_mesh(_obj_text(V, F), _obj_text(moved, F))
+    inside = F.copy()                                   # a triangle through the box's inside
+    inside[top[0]] = [0, 7, 3] if 7 not in F[top[0]] else [0, 6, 3]
+    assert not _same_mesh(_obj_text(V, F), _obj_text(V, inside))
+
+
 def test_check_detects_stale_and_regenerates(tmp_path):
     generate_all(tmp_path, names=["golf_ball", "coffee_mug"])
     assert check_generated(tmp_path, names=["golf_ball", "coffee_mug"]) == []

@@ -100,6 +100,9 @@ def test_set_overrides_before_validation(capsys, exp, tmp_path):
     assert parse_set("a.b=6") == (("a", "b"), 6)
     assert parse_set("x=[1, 2]")[1] == [1, 2] and parse_set("x=true")[1] is True
     assert parse_set("x=hello")[1] == "hello" and parse_set("x=1.5")[1] == 1.5
+    # YAML 1.2 floats (PyYAML alone reads an exponent without a dot as a string)
+    assert parse_set("x=1e-12")[1] == 1e-12 and parse_set("x=-5E3")[1] == -5000.0
+    assert parse_set("x=e5")[1] == "e5" and parse_set("x=1e")[1] == "1e"
     cfg = load_config(exp, ["params.n=3", "params.fail_ids=[0, 2]", "description=two words",
                             "world.overrides.friction=0.8"])
     assert cfg["params"] == {"n": 3, "fail_ids": [0, 2], "raise_ids": [2], "sleep_s": 0.0}
@@ -133,7 +136,8 @@ def test_manifest_trials_and_error_trial(capsys, exp, tmp_path):
     assert set(m["versions"]) >= {"dexgrasp", "numpy", "scipy", "pybullet", "trimesh",
                                   "python-fcl", "click", "pyyaml"}
     assert m["versions"]["numpy"] and m["cli"]["workers"] == 1 and m["cli"]["json"] is True
-    assert {"python", "platform", "git_commit", "start_time"} <= set(m)
+    assert {"python", "platform", "cpu", "git_commit", "start_time"} <= set(m)
+    assert set(m["cpu"]) == {"model", "numpy_simd"}     # the machine, for cross-machine diffs
     assert m["trial_ids"] == [f"t{i:03d}" for i in range(6)]
     recs = records(rd)
     assert [r["trial_id"] for r in recs] == m["trial_ids"]
@@ -146,6 +150,7 @@ def test_manifest_trials_and_error_trial(capsys, exp, tmp_path):
     md = (rd / "report.md").read_text()
     assert "| t002 | error | no |" in md and "![Trial values](plots/values.png)" in md
     assert m["git_commit"] is None or m["git_commit"] in md
+    assert "- **cpu**: " in md
     page = (rd / "report.html").read_text()
     assert "data:image/png;base64," in page and "plots/values.png" not in page
 

@@ -37,7 +37,8 @@ from dexgrasp.experiments.registry import (
 from dexgrasp.experiments.schema import load_config
 
 __all__ = ["RunResult", "NoProgress", "run_experiment", "read_trials", "load_manifest",
-           "write_json", "package_versions", "git_commit", "MANIFEST", "TRIALS", "SUMMARY"]
+           "write_json", "package_versions", "cpu_info", "git_commit", "MANIFEST", "TRIALS",
+           "SUMMARY"]
 
 MANIFEST, TRIALS, SUMMARY = "manifest.json", "trials.jsonl", "summary.json"
 _DISTS = ("dexgrasp", "numpy", "scipy", "pybullet", "trimesh", "python-fcl", "click", "pyyaml",
@@ -85,6 +86,28 @@ def package_versions() -> dict[str, str | None]:
         except metadata.PackageNotFoundError:
             out[d] = None
     return out
+
+
+def cpu_info() -> dict:
+    """The processor results were computed on: its model name (Linux ``/proc/cpuinfo``, else
+    :func:`platform.processor`) and the SIMD extensions numpy dispatches to. Contact-rich
+    rollouts are chaotic, and numpy's SIMD sin/cos and sums differ in the last bits between,
+    say, AVX2 and AVX-512 machines, so a marginal grasp can pass on one and fail on another
+    with the same code, seed and versions; this says which machine a run was."""
+    model = None
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__ as feats
+        simd = sorted(k for k, v in feats.items() if v and k.startswith(("AVX", "X86_V", "FMA")))
+    except ImportError:                        # numpy's private module moved: say nothing
+        simd = None
+    return {"model": model or platform.processor() or None, "numpy_simd": simd}
 
 
 def git_commit() -> tuple[str | None, bool | None]:
@@ -206,7 +229,7 @@ def _prepare(config, trials, config_file, out, resume, cli_args) -> Path:
                              f"trials than its manifest")
         manifest.setdefault("resumes", []).append({
             "time": _now(), "cli": cli_args, "versions": package_versions(),
-            "git_commit": commit, "git_dirty": dirty})
+            "cpu": cpu_info(), "git_commit": commit, "git_dirty": dirty})
     else:
         run_dir.mkdir(parents=True, exist_ok=True)
         manifest = {
@@ -214,7 +237,8 @@ def _prepare(config, trials, config_file, out, resume, cli_args) -> Path:
             "config_file": str(config_file), "config": config, "seed": config["seed"],
             "cli": cli_args or {}, "versions": package_versions(),
             "python": sys.version.split()[0], "platform": platform.platform(),
-            "git_commit": commit, "git_dirty": dirty, "start_time": _now(), "trial_ids": ids}
+            "cpu": cpu_info(), "git_commit": commit, "git_dirty": dirty, "start_time": _now(),
+            "trial_ids": ids}
     write_json(run_dir / MANIFEST, manifest)
     return run_dir
 

@@ -24,7 +24,7 @@ import yaml
 
 from dexgrasp.errors import InputError, SpecError
 from dexgrasp.experiments.registry import REQUIRED, get_kind, known_kinds, object_schema
-from dexgrasp.yamlio import Located, load_yaml, path_str
+from dexgrasp.yamlio import Located, load_yaml, path_str, safe_load
 
 __all__ = ["REQUIRED", "ExperimentConfigError", "load_config", "validate_config",
            "parse_set", "experiment_json_schema", "write_json_schema", "load_hand_spec",
@@ -140,7 +140,7 @@ def parse_set(text: str) -> tuple[tuple[str, ...], Any]:
     if not sep or not key or any(not p for p in key.split(".")):
         raise SpecError(f"'{text}' is not KEY.PATH=VALUE", file="--set")
     try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
+        value = safe_load(raw) if raw.strip() else ""
     except yaml.YAMLError as exc:
         raise SpecError(f"cannot parse value '{raw}': {exc}", file="--set",
                         field=key) from None

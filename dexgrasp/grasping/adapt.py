@@ -29,9 +29,9 @@ from pathlib import Path
 
 import fcl
 import numpy as np
-import yaml
 
 from dexgrasp.hand.names import ACTUATOR_NAMES
+from dexgrasp.yamlio import safe_load
 
 __all__ = ["adapt_posture", "support", "daily_file_name"]
 
@@ -81,7 +81,7 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     from dexgrasp.kinematics import HandKinematics
     from dexgrasp.library.posture import actuator_limits_deg, load_posture
     template = load_posture(template_path)
-    data = yaml.safe_load(Path(template_path).read_text())
+    data = safe_load(Path(template_path).read_text())
     kin = kin or HandKinematics.default()
     hc = HandCollision(kin.spec)
     lim = actuator_limits_deg()

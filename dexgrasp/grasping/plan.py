@@ -81,6 +81,7 @@ import numpy as np
 import yaml
 
 from dexgrasp.hand.names import ACTUATOR_NAMES
+from dexgrasp.yamlio import safe_load
 
 __all__ = ["Candidate", "TuneResult", "tune_posture", "apply_candidate", "dump_posture_text",
            "score"]
@@ -452,7 +453,7 @@ class _Evaluator:
         from dexgrasp.library.posture import load_posture
         self.path = Path(path)
         self.text = self.path.read_text()
-        self.data = yaml.safe_load(self.text)
+        self.data = safe_load(self.text)
         self.proto = get_protocol(protocol)
         self.screen = replace(self.proto, fail_fast=True)
         self.kin = kin or HandKinematics.default()

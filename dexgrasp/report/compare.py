@@ -59,6 +59,22 @@ def _load(run_dir) -> tuple[dict, dict, dict]:
     return manifest, info, {r["trial_id"]: r for r in records}
 
 
+def environment_differences(ma: dict, mb: dict) -> list[str]:
+    """What differs between two manifests' machines: ``versions.<package>``, ``python``,
+    ``cpu.model``, ``cpu.numpy_simd`` (a key a manifest lacks is not compared). Contact-rich
+    rollouts are chaotic: the same code and seed on another CPU or numpy can move a marginal
+    grasp across the line, so a comparison says when the runs were not on the same setup."""
+    out = []
+    va, vb = ma.get("versions") or {}, mb.get("versions") or {}
+    out += [f"versions.{k}" for k in sorted(set(va) & set(vb)) if va[k] != vb[k]]
+    if ma.get("python") and mb.get("python") and ma["python"] != mb["python"]:
+        out.append("python")
+    ca, cb = ma.get("cpu"), mb.get("cpu")
+    if isinstance(ca, dict) and isinstance(cb, dict):
+        out += [f"cpu.{k}" for k in ("model", "numpy_simd") if ca.get(k) != cb.get(k)]
+    return out
+
+
 def _number(rec, key):
     v = ((rec or {}).get("metrics") or {}).get(key)
     return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
@@ -77,7 +93,8 @@ def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
 
         {"a": {dir, experiment, name, hand_spec, protocol, git_commit, trials, planned,
                passed}, "b": {...}, "by": "trial" | "object", "config_differences": [dotted
-         keys], "counts": {change: n}, "metrics": [names],
+         keys], "environment_differences": [keys, :func:`environment_differences`],
+         "counts": {change: n}, "metrics": [names],
          "trials": [{trial_id, trial_a, trial_b, a, b, change, reason_a, reason_b,
                      <metric>: {a, b, delta}}]}
 
@@ -125,7 +142,8 @@ def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
                       "delta": None if va is None or vb is None else vb - va}
         rows.append(row)
     diffs = [k for k, _, _ in config_differences(ma.get("config"), mb.get("config"))]
-    return {"a": ia, "b": ib, "by": by, "config_differences": diffs, "counts": counts,
+    return {"a": ia, "b": ib, "by": by, "config_differences": diffs,
+            "environment_differences": environment_differences(ma, mb), "counts": counts,
             "metrics": list(metrics), "trials": rows}
 
 
@@ -169,6 +187,8 @@ def format_comparison(cmp: dict, *, only_changes: bool = False) -> str:
     :func:`_shown`)."""
     lines = [f"{tag.upper()}: {_run_line(cmp[tag])}" for tag in ("a", "b")]
     lines.append("configs differ in: " + (", ".join(cmp["config_differences"]) or "nothing"))
+    if cmp.get("environment_differences"):
+        lines.append("machines differ in: " + ", ".join(cmp["environment_differences"]))
     lines.append(_moves(cmp, " | "))
     width = max([len(_label(t)) for t in cmp["trials"]] + [5])
     lines += ["", f"{'trial':<{width}}  {'A':<5} {'B':<5} " + "  ".join(
@@ -188,6 +208,8 @@ def format_comparison_markdown(cmp: dict, *, only_changes: bool = False) -> str:
     lines = [f"- **{tag.upper()}**: {_run_line(cmp[tag], q)}" for tag in ("a", "b")]
     lines.append("- configs differ in: " + (", ".join(map(q, cmp["config_differences"]))
                                             or "nothing"))
+    if cmp.get("environment_differences"):
+        lines.append("- machines differ in: " + ", ".join(map(q, cmp["environment_differences"])))
     lines.append("- " + _moves(cmp, "; "))
     lines += ["", "| trial | A | B | " + " | ".join(f"{m} A -> B" for m in cmp["metrics"])
               + " |", "|---|---|---|" + "---|" * len(cmp["metrics"])]

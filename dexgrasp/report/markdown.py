@@ -48,7 +48,12 @@ def header_items(manifest: dict, summary: dict) -> list[tuple[str, str]]:
               ("seed", str(cfg["seed"])), ("config file", manifest.get("config_file", "?")),
               ("git commit", commit),
               ("python", f"{manifest.get('python', '?')} on {manifest.get('platform', '?')}"),
-              ("packages", versions), ("hand spec", cfg["hand"]["spec"]),
+              ("packages", versions)]
+    cpu = manifest.get("cpu")
+    if isinstance(cpu, dict):
+        items.append(("cpu", f"{cpu.get('model') or '?'}; numpy SIMD "
+                             f"{' '.join(cpu.get('numpy_simd') or []) or '?'}"))
+    items += [("hand spec", cfg["hand"]["spec"]),
               ("supply voltage", f"{cfg['hand']['supply_voltage']:g} V")]
     if cfg.get("trials") is not None:
         items.append(("repeats per trial", str(cfg["trials"])))
