@@ -35,18 +35,29 @@ def plan_group():
               help="Write every screened candidate of every posture here (JSON lines).")
 @click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to tune for (default: the built-in hand).")
+@click.option("--robust", "robust", default=0, show_default=True, type=click.IntRange(0, 20),
+              help="A pass counts only if this many repeats with the palm shifted by seeded "
+                   "noise pass too (not counted in --budget).")
+@click.option("--robust-noise-mm", default=0.5, show_default=True,
+              type=click.FloatRange(0.0, 20.0),
+              help="Standard deviation of --robust's palm shift per palm axis [mm].")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, as_json):
+def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, robust,
+              robust_noise_mm, as_json):
     """Search squeeze, finger spread and palm offset of POSTURE_FILE... until it passes.
 
-    Exit 0 when every posture passes the full protocol after tuning, 1 otherwise."""
+    With --robust N a candidate passes only if N palm-shifted repeats pass as well: a grasp
+    that passes by a thread can fail on another CPU (rollouts are chaotic), so ask for one
+    that holds around its pose. Exit 0 when every posture passes the full protocol (and its
+    repeats) after tuning, 1 otherwise."""
     from dexgrasp.grasping.plan import save_log, tune_many
     from dexgrasp.library.posture import load_posture
     for f in files:
         load_posture(f)  # every file valid before any rollout
     log = None if as_json else (lambda m: click.echo(m, err=True))
     results = tune_many(list(files), protocol=protocol, budget=budget, seed=seed,
-                        write=write, workers=workers, log=log, spec=spec)
+                        write=write, workers=workers, log=log, spec=spec,
+                        robust_repeats=robust, robust_noise_mm=robust_noise_mm)
     if log_path:
         save_log(results, log_path)
     if as_json:
@@ -55,7 +66,8 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, as_
                                 "screened": sum(not t["full_protocol"] for t in r.trials),
                                 "reasons": r.result["reasons"],
                                 "drift_mm": r.result["drift_mm"],
-                                "epsilon": r.result["epsilon"]} for r in results],
+                                "epsilon": r.result["epsilon"],
+                                "robust": r.robust} for r in results],
                               indent=2, default=str))
     else:
         for r in results:
@@ -63,6 +75,9 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, as_
                        f"{'  (written)' if r.written else ''}")
             for why in r.result["reasons"]:
                 click.echo(f"      {why}")
+            if r.robust:
+                click.echo(f"      {r.robust['passed']} of {r.robust['repeats']} repeats with "
+                           f"the palm shifted by N(0, {r.robust['noise_mm']:g} mm) pass")
     if not all(r.passed for r in results):
         raise click.exceptions.Exit(1)
 

@@ -490,3 +490,54 @@ def test_contact_relative_squeeze_evens_the_squeeze_forces(tmp_path):
     assert max(fb.values()) > 8 * min(fb.values())          # the imbalance it starts from
     assert max(fa.values()) < 0.25 * max(fb.values())
     assert after.release_net_force_n < 0.5 * before.release_net_force_n
+
+
+class _FakeResult:
+    """Just what ``plan tune`` reads of a PostureResult (a stand-in for a rollout)."""
+
+    def __init__(self, passed):
+        self.passed, self.drift_mm, self.rotation_deg, self.epsilon = passed, 1.0, 1.0, 0.1
+        self.approach_contact_n = self.hand_self_contact_n = 0.0
+        self.per_direction, self.reasons = {}, ([] if passed else ["disturbance +x: slipped"])
+        self.squeeze_contact_links, self.contact_links, self.tip_contact_links = {}, {}, {}
+        self.squeeze_actuators_deg = self.release_net_force_n = None
+
+    def to_dict(self):
+        return {"passed": self.passed, "reasons": self.reasons, "drift_mm": self.drift_mm,
+                "epsilon": self.epsilon}
+
+
+@pytest.mark.parametrize("tolerant", [True, False])
+def test_robust_tuning_counts_a_pass_only_if_the_shifted_repeats_pass(tmp_path, monkeypatch,
+                                                                      tolerant):
+    """With stand-in rollouts (no physics): a grasp that passes wherever the palm is passes
+    ``--robust 2`` at the file itself (1 candidate, 2 repeats); one that passes only at its
+    exact pose passes every candidate that keeps the palm, fails every shifted repeat, and so
+    is no pass after the whole budget (repeats not counted in it). The shifts are seeded and
+    the same for every candidate."""
+    import dexgrasp.grasping.check as check
+    from dexgrasp.grasping.plan import robust_shifts_mm, tune_posture
+
+    path = tmp_path / LARGE.name
+    shutil.copy(LARGE, path)
+    p0 = load_posture(path).hand_pose_T_object_palm[:3, 3].copy()
+    calls = []
+
+    def fake(posture, protocol, kin=None):
+        moved = np.linalg.norm(posture.hand_pose_T_object_palm[:3, 3] - p0) * 1e3
+        calls.append(moved)
+        return _FakeResult(tolerant or moved < 0.01)
+
+    monkeypatch.setattr(check, "check_posture", fake)
+    r = tune_posture(path, budget=4, robust_repeats=2, robust_noise_mm=0.5, seed=1)
+    assert r.robust["repeats"] == 2 and r.robust["shifts_mm"] == [
+        [round(v, 4) for v in d] for d in robust_shifts_mm(1, 2, 0.5)]
+    screened = [t for t in r.trials if not t["full_protocol"] and t["palm_shift_mm"] is None]
+    if tolerant:
+        assert r.passed and r.robust["passed"] == 2 and len(screened) == 1 and len(calls) == 3
+    else:
+        assert not r.passed and r.robust["passed"] == 0
+        assert len(screened) == 4                       # the budget, repeats not counted
+        assert all(m > 0.01 for t, m in zip(r.trials, calls, strict=True)
+                   if t["palm_shift_mm"] is not None)
+    assert robust_shifts_mm(1, 2, 0.5) == robust_shifts_mm(1, 2, 0.5) != robust_shifts_mm(2, 2, 0.5)

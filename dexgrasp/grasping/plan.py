@@ -145,6 +145,9 @@ class TuneResult:
     result: dict
     trials: list[dict] = field(default_factory=list)
     written: str | None = None
+    #: with ``robust_repeats``: {"repeats", "noise_mm", "passed": repeats of the best that
+    #: passed, "shifts_mm": the palm shifts tried}; None without
+    robust: dict | None = None
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -466,50 +469,87 @@ class _Evaluator:
         self.groups = load_posture(self.path).expected_contacts
         self.passed_result = None   # a screened pass: fail-fast changed nothing, so it is final
 
-    def run(self, cand: Candidate, *, full: bool = False):
+    def run(self, cand: Candidate, *, full: bool = False, shift_mm=None):
+        """One rollout of ``cand`` (screened, or ``full``); ``shift_mm``: a robustness repeat
+        with the palm moved that far in its own frame [mm] (not recorded as the candidate's
+        own result)."""
         from dexgrasp.grasping.check import check_posture
         from dexgrasp.library.posture import load_posture
         f = self.tmp / self.path.name
-        f.write_text(dump_posture_text(apply_candidate(self.data, cand, self.kin)))
+        data = apply_candidate(self.data, cand, self.kin)
+        if shift_mm is not None:
+            shift_palm(data, shift_mm)
+        f.write_text(dump_posture_text(data))
         posture = load_posture(f)
         res = check_posture(posture, self.proto if full else self.screen, kin=self.kin)
         sc = score(res, self.groups)
-        if not full:
+        if not full and shift_mm is None:
             self.seen[cand] = sc
             self.results[cand] = res
         self.trials.append({"candidate": cand.label(), "full_protocol": full,
+                            "palm_shift_mm": None if shift_mm is None else
+                            [round(float(v), 4) for v in shift_mm],
                             "score": round(sc, 2), "passed": res.passed,
                             "reasons": res.reasons, "drift_mm": res.drift_mm,
                             "epsilon": res.epsilon})
         return res, sc
 
 
+def robust_shifts_mm(seed: int, repeats: int, noise_mm: float) -> list[list[float]]:
+    """The palm shifts [mm] of the robustness repeats: seeded N(0, ``noise_mm``) per palm axis,
+    the same for every candidate of a search (common random numbers: candidates differ by
+    their grasp, not by their luck)."""
+    rng = np.random.default_rng([seed, 7919])
+    return [[float(v) for v in rng.normal(0.0, noise_mm, 3)] for _ in range(repeats)]
+
+
 def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: int = 0,
-                 write: bool = False, log=None, kin=None, spec: str | None = None
-                 ) -> TuneResult:
+                 write: bool = False, log=None, kin=None, spec: str | None = None,
+                 robust_repeats: int = 0, robust_noise_mm: float = 0.5) -> TuneResult:
     """Search ``path``'s squeeze and palm offset (module docstring); with ``write`` the best
     candidate is written back to ``path`` (only when it beats the file as it is). ``spec``: a
-    hand description file to tune for (default the built-in hand; ``kin`` overrides it)."""
+    hand description file to tune for (default the built-in hand; ``kin`` overrides it).
+    ``robust_repeats``: a candidate that passes counts as a pass only if it also passes that
+    many repeats with the palm shifted by :func:`robust_shifts_mm` (``robust_noise_mm`` per
+    axis); its score is the worst of its rollouts. Contact-rich rollouts are chaotic, so a
+    grasp that passes by a thread can fail on another CPU; this asks for one that passes
+    around its pose. Repeats do not count against ``budget``."""
     if kin is None and spec is not None:
         from dexgrasp.experiments.kinds.common import kinematics_from_config
         kin = kinematics_from_config({"hand": {"spec": str(spec)}})
     ev = _Evaluator(path, protocol, kin)
     rng = np.random.default_rng(seed)
     best, best_s = Candidate(), -np.inf
+    shifts = robust_shifts_mm(seed, robust_repeats, robust_noise_mm)
+    robust_passed: dict[Candidate, int] = {}
 
     def trial(c: Candidate) -> bool:
         nonlocal best, best_s
         if c in ev.seen or len(ev.seen) >= budget:
             return False
         res, sc = ev.run(c)
-        if res.passed:
+        passed = res.passed
+        if passed and shifts:
+            n_ok = 0
+            for d in shifts:
+                r_k, s_k = ev.run(c, shift_mm=d)
+                n_ok += r_k.passed
+                sc = min(sc, s_k)
+                if log:
+                    log(f"{Path(path).stem}: {c.label()}: palm shift "
+                        f"{[round(v, 2) for v in d]} mm: score {s_k:.0f}"
+                        f"{' PASS' if r_k.passed else ''}")
+            robust_passed[c] = n_ok
+            passed = n_ok == len(shifts)
+            ev.seen[c] = sc
+        if passed:
             ev.passed_result = res
         if log:
             log(f"{Path(path).stem}: {c.label()}: score {sc:.0f}"
-                f"{' PASS' if res.passed else ''}")
+                f"{' PASS' if passed else ''}")
         if sc > best_s:
             best, best_s = c, sc
-        return res.passed
+        return passed
 
     done = trial(Candidate())
     # an approach that presses the object: clear it (every later candidate builds on that)
@@ -571,17 +611,27 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     res = ev.passed_result
     if res is None:
         res, _ = ev.run(best, full=True)
-    out = TuneResult(str(path), best, res.passed, res.to_dict(),
-                     ev.trials)
-    base = next((t for t in ev.trials if t["candidate"] == Candidate().label()), None)
-    improved = best != Candidate() and (base is None or best_s > base["score"])
+    robust = None
+    if shifts:
+        if best not in robust_passed and res.passed:     # not screened as a pass: repeat now
+            robust_passed[best] = sum(ev.run(best, shift_mm=d)[0].passed for d in shifts)
+        robust = {"repeats": len(shifts), "noise_mm": robust_noise_mm,
+                  "passed": robust_passed.get(best, 0),
+                  "shifts_mm": [[round(v, 4) for v in d] for d in shifts]}
+    ok = res.passed and (robust is None or robust["passed"] == robust["repeats"])
+    out = TuneResult(str(path), best, ok, res.to_dict(), ev.trials, robust=robust)
+    base_s = ev.seen.get(Candidate())     # the file as it is (robust score with repeats)
+    improved = best != Candidate() and (base_s is None or best_s > base_s)
     if write and improved:
         data = apply_candidate(ev.data, best, ev.kin)
         hand = "" if spec is None else f", hand {spec}"
+        rb = "" if robust is None else (
+            f"; {robust['passed']} of {robust['repeats']} repeats with the palm shifted by "
+            f"N(0, {robust_noise_mm:g} mm) per axis pass")
         note = (f" Tuned by `dexgrasp plan tune` (protocol {protocol}, seed {seed}{hand}, "
                 f"{len(ev.seen)} screened rollouts): {best.label()}; full-protocol result "
                 f"{'PASS' if res.passed else 'FAIL'}"
-                f"{'' if res.passed else ': ' + _clip('; '.join(res.reasons), 300)}.")
+                f"{'' if res.passed else ': ' + _clip('; '.join(res.reasons), 300)}{rb}.")
         data["notes"] = _without_tune_note(data.get("notes", "")) + note
         Path(path).write_text(dump_posture_text(data, _header(ev.text)))
         out.written = str(path)
@@ -603,15 +653,16 @@ def _without_tune_note(notes) -> str:
 
 
 def tune_many(paths, *, protocol="dexgrasp", budget=16, seed=0, write=False, workers=1,
-              log=None, spec=None) -> list[TuneResult]:
+              log=None, spec=None, robust_repeats=0, robust_noise_mm=0.5) -> list[TuneResult]:
     """:func:`tune_posture` over ``paths``, ``workers`` processes (results in input order)."""
+    rob = {"robust_repeats": robust_repeats, "robust_noise_mm": robust_noise_mm}
     if workers <= 1 or len(paths) <= 1:
         return [tune_posture(p, protocol=protocol, budget=budget, seed=seed, write=write,
-                             log=log, spec=spec) for p in paths]
+                             log=log, spec=spec, **rob) for p in paths]
     from concurrent.futures import ProcessPoolExecutor
     with ProcessPoolExecutor(max_workers=workers) as ex:
         futs = [ex.submit(tune_posture, p, protocol=protocol, budget=budget, seed=seed,
-                          write=write, log=_stderr if log else None, spec=spec)
+                          write=write, log=_stderr if log else None, spec=spec, **rob)
                 for p in paths]
         out = []
         for p, f in zip(paths, futs, strict=True):
