@@ -513,8 +513,9 @@ def test_robust_tuning_counts_a_pass_only_if_the_shifted_repeats_pass(tmp_path, 
     """With stand-in rollouts (no physics): a grasp that passes wherever the palm is passes
     ``--robust 2`` at the file itself (1 candidate, 2 repeats); one that passes only at its
     exact pose passes every candidate that keeps the palm, fails every shifted repeat, and so
-    is no pass after the whole budget (repeats not counted in it). The shifts are seeded and
-    the same for every candidate."""
+    is no pass after the whole budget (repeats not counted in it). The repeats approach
+    guarded (the default protocol's own rollouts do not). The shifts are seeded and the same
+    for every candidate."""
     import dexgrasp.grasping.check as check
     from dexgrasp.grasping.plan import robust_shifts_mm, tune_posture
 
@@ -525,7 +526,7 @@ def test_robust_tuning_counts_a_pass_only_if_the_shifted_repeats_pass(tmp_path, 
 
     def fake(posture, protocol, kin=None):
         moved = np.linalg.norm(posture.hand_pose_T_object_palm[:3, 3] - p0) * 1e3
-        calls.append(moved)
+        calls.append((moved, protocol.approach_guard_n))
         return _FakeResult(tolerant or moved < 0.01)
 
     monkeypatch.setattr(check, "check_posture", fake)
@@ -538,6 +539,7 @@ def test_robust_tuning_counts_a_pass_only_if_the_shifted_repeats_pass(tmp_path, 
     else:
         assert not r.passed and r.robust["passed"] == 0
         assert len(screened) == 4                       # the budget, repeats not counted
-        assert all(m > 0.01 for t, m in zip(r.trials, calls, strict=True)
-                   if t["palm_shift_mm"] is not None)
+    for t, (moved, guard) in zip(r.trials, calls, strict=True):
+        shifted = t["palm_shift_mm"] is not None     # a repeat: moved, and approaching guarded
+        assert (moved > 0.01 and guard is not None) if shifted else guard is None
     assert robust_shifts_mm(1, 2, 0.5) == robust_shifts_mm(1, 2, 0.5) != robust_shifts_mm(2, 2, 0.5)

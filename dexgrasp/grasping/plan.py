@@ -481,7 +481,14 @@ class _Evaluator:
             shift_palm(data, shift_mm)
         f.write_text(dump_posture_text(data))
         posture = load_posture(f)
-        res = check_posture(posture, self.proto if full else self.screen, kin=self.kin)
+        proto = self.proto if full else self.screen
+        if shift_mm is not None and proto.approach_guard_n is None:
+            # the shift models the arm's pose error: a palm that sits on the object moved
+            # into it would fail the approach criterion however good the grasp; a real arm
+            # that misses its pose stops on contact, so the repeats approach guarded
+            from dexgrasp.grasping.protocol import GUARD_N
+            proto = replace(proto, approach_guard_n=GUARD_N)
+        res = check_posture(posture, proto, kin=self.kin)
         sc = score(res, self.groups)
         if not full and shift_mm is None:
             self.seen[cand] = sc
@@ -511,7 +518,9 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     hand description file to tune for (default the built-in hand; ``kin`` overrides it).
     ``robust_repeats``: a candidate that passes counts as a pass only if it also passes that
     many repeats with the palm shifted by :func:`robust_shifts_mm` (``robust_noise_mm`` per
-    axis); its score is the worst of its rollouts. Contact-rich rollouts are chaotic, so a
+    axis), approaching guarded (the arm stops on contact, as the ``guarded`` protocol's, so a
+    palm moved into the object is stopped by it rather than failing the approach); its score
+    is the worst of its rollouts. Contact-rich rollouts are chaotic, so a
     grasp that passes by a thread can fail on another CPU; this asks for one that passes
     around its pose. Repeats do not count against ``budget``."""
     if kin is None and spec is not None:
