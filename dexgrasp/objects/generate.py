@@ -13,6 +13,7 @@ regenerates into a temporary folder and exits 1 if the committed files differ.
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import re
 import sys
@@ -458,72 +459,37 @@ def _same_file(fresh: Path, have: Path) -> bool:
     return _same(a, b) or (fresh.suffix == ".obj" and _same_mesh(a, b))
 
 
-def _obj_arrays(text: str):
-    """Vertices (n, 3) and faces (m, 3, 0-based) of a Wavefront OBJ text, and its other lines."""
-    v, f, other = [], [], []
-    for line in text.splitlines():
-        if line.startswith("v "):
-            v.append([float(x) for x in line.split()[1:4]])
-        elif line.startswith("f "):
-            f.append([int(x.split("/")[0]) - 1 for x in line.split()[1:4]])
-        else:
-            other.append(line)
-    return np.array(v, float).reshape(-1, 3), np.array(f, int).reshape(-1, 3), other
-
-
-def _on_surface(pts, V, F, tol):
-    """Whether every point of ``pts`` lies within ``tol`` of a triangle of (V, F): each is
-    projected onto every triangle's plane and kept where the plane distance is within
-    ``tol`` and the barycentric coordinates are all >= -tol (scaled by the edge)."""
-    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    n = np.cross(b - a, c - a)
-    nn = np.linalg.norm(n, axis=1)
-    keep = nn > 0
-    a, b, c, n = a[keep], b[keep], c[keep], n[keep] / nn[keep, None]
-    e0, e1 = b - a, c - a
-    d00, d01, d11 = (e0 * e0).sum(1), (e0 * e1).sum(1), (e1 * e1).sum(1)
-    den = d00 * d11 - d01 * d01
-    scale = np.sqrt(np.maximum(d00, d11))
-    for p in pts:
-        w = p - a
-        dist = np.abs((w * n).sum(1))
-        d20, d21 = (w * e0).sum(1), (w * e1).sum(1)
-        s = (d11 * d20 - d01 * d21) / den
-        t = (d00 * d21 - d01 * d20) / den
-        lo = -tol / scale
-        if not np.any((dist <= tol) & (s >= lo) & (t >= lo) & (1 - s - t >= lo)):
-            return False
-    return True
+def _obj_mesh(text: str) -> trimesh.Trimesh:
+    """An OBJ text as a mesh with its vertices and faces as written (no merging)."""
+    return trimesh.load(io.StringIO(text), file_type="obj", process=False, maintain_order=True)
 
 
 def _same_mesh(a: str, b: str) -> bool:
     """Two OBJ texts describe the same surface: equal non-geometry lines, the same vertices in
     the same order (float tolerance), the same number of faces, equal total area, and every
-    face's centroid on the other's surface. A coplanar facet of a convex hull (a cap or a
+    face's centre on the other's surface. A coplanar facet of a convex hull (a cap or a
     side of a prism) may be triangulated either way by qhull depending on the last bits of
     the input, which differ between CPUs (numpy's SIMD sin/cos); those files are the same
     mesh, whatever the triangulation."""
+    def other(text):
+        return [ln for ln in text.splitlines() if not ln.startswith(("v ", "f "))]
+    if other(a) != other(b):
+        return False
     try:
-        va, fa, oa = _obj_arrays(a)
-        vb, fb, ob = _obj_arrays(b)
-    except ValueError:                       # a line that does not parse: not the same file
+        ma, mb = _obj_mesh(a), _obj_mesh(b)
+    except (ValueError, IndexError):          # a line that does not parse: not the same file
         return False
-    if oa != ob or va.shape != vb.shape or fa.shape != fb.shape or len(fa) == 0:
+    if not isinstance(ma, trimesh.Trimesh) or not isinstance(mb, trimesh.Trimesh) or \
+            ma.vertices.shape != mb.vertices.shape or ma.faces.shape != mb.faces.shape or \
+            len(ma.faces) == 0:
         return False
-    if not np.allclose(va, vb, rtol=_FLOAT_RTOL, atol=_FLOAT_ATOL):
+    if not np.allclose(ma.vertices, mb.vertices, rtol=_FLOAT_RTOL, atol=_FLOAT_ATOL):
         return False
-    if fa.min() < 0 or fb.min() < 0 or max(fa.max(), fb.max()) >= len(va):
-        return False
-
-    def area(V, F):
-        return 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]),
-                                    axis=1).sum()
-
     tol = 10 * _FLOAT_ATOL
-    if not np.isclose(area(va, fa), area(vb, fb), rtol=1e-6, atol=tol * tol):
+    if not np.isclose(ma.area, mb.area, rtol=1e-6, atol=tol * tol):
         return False
-    return (_on_surface(va[fa].mean(axis=1), vb, fb, tol)
-            and _on_surface(vb[fb].mean(axis=1), va, fa, tol))
+    return all(float(trimesh.proximity.closest_point(m, n.triangles_center)[1].max()) <= tol
+               for m, n in ((ma, mb), (mb, ma)))
 
 
 def check_generated(out_dir: Path | None = None, names=None) -> list[str]:
