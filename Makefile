@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out/demo
 WORKERS ?= 2
 
-.PHONY: demo daily daily-opposed opposed test test-all bench bench-grasp lint clean setup
+.PHONY: demo daily daily-opposed opposed robustness test test-all bench bench-grasp lint clean setup
 
 setup: $(STAMP)
 
@@ -54,6 +54,14 @@ opposed: $(STAMP)
 	@if [ -d $(OUT)/runs/feix_taxonomy ]; then \
 	  $(DEX) compare $(OUT)/runs/feix_taxonomy $(OUT)/runs/feix_opposed_thumb --only-changes \
 	    | tee $(OUT)/opposed_vs_builtin.txt; fi
+
+robustness: $(STAMP)
+	@for e in feix_robustness feix_robustness_opposed_thumb; do \
+	  rm -rf $(OUT)/runs/$$e; \
+	  $(DEX) run experiment experiments/$$e.yaml --out $(OUT)/runs/$$e --workers $(WORKERS) \
+	    || exit $$?; \
+	done
+	@echo "palm-noise robustness: $(OUT)/runs/feix_robustness*/report.html (summary: robustness)"
 
 test: $(STAMP)
 	$(PY) -m pytest -n $(WORKERS) -q

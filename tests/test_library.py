@@ -414,6 +414,47 @@ def test_failure_modes_sort_misses_by_the_first_check_they_fail():
     assert out["wrong contacts"] == "1: e" and "a" not in " ".join(out.values())
 
 
+def test_robustness_summary_counts_files_that_pass_every_repeat():
+    """With palm-shifted repeats the grasp_set summary says how many files pass at their own
+    pose (repeat 0), how many shifted repeats pass and which files pass them all; an error
+    trial is a miss; without repeats there is no such block."""
+    from dexgrasp.experiments.kinds.grasp_set import _robustness, summarize
+
+    def rec(tid, rep, passed, status="ok"):
+        return {"trial_id": f"{tid}-r{rep}", "repeat": rep, "status": status, "passed": passed,
+                "reason": None, "metrics": {"reasons": [], "category": "power"}}
+    recs = [rec("01_a", 0, True), rec("01_a", 1, True), rec("01_a", 2, True),
+            rec("02_b", 0, True), rec("02_b", 1, False), rec("02_b", 2, True),
+            rec("03_c", 0, False), rec("03_c", 1, True), rec("03_c", 2, True),
+            rec("04_d", 0, True), rec("04_d", 1, True), rec("04_d", 2, False, status="error")]
+    out = _robustness(recs)
+    assert out == {"files": 4, "nominal_passed": 3, "shifted_repeats_passed": "6/8",
+                   "every_repeat_passed": 1, "every_repeat_files": ["01_a"],
+                   "fragile_files": ["02_b", "04_d"]}
+    single = [{"trial_id": "01_a", "status": "ok", "passed": True, "reason": None,
+               "metrics": {"reasons": [], "category": "power"}}]
+    assert _robustness(single) is None
+    assert "robustness" not in summarize({"params": {"protocol": "dexgrasp"}}, single)
+    assert summarize({"params": {"protocol": "guarded"}}, recs)["robustness"] == out
+
+
+def test_every_experiment_file_loads():
+    """Each experiments/*.yaml passes the experiment schema (the robustness experiments ask
+    for repeats and palm noise through it)."""
+    from pathlib import Path
+
+    from dexgrasp.experiments.schema import load_config
+    root = Path(__file__).parents[1]
+    files = sorted((root / "experiments").glob("*.yaml"))
+    assert len(files) >= 10
+    for f in files:
+        cfg = load_config(f)
+        assert cfg["name"] == f.stem, f
+    rob = load_config(root / "experiments" / "feix_robustness.yaml")
+    assert rob["trials"] == 3 and rob["params"]["pose_noise_mm"] > 0
+    assert rob["params"]["protocol"] == "guarded"
+
+
 
 def test_the_summary_lists_passes_by_their_weakest_contact_thinnest_first():
     """``pass_contact_margin_n``: the passes (not the failures, not trials without the

@@ -194,7 +194,38 @@ def _failure_modes(records) -> dict[str, str]:
     return {k: f"{len(by[k])}: {', '.join(sorted(by[k]))}" for k in FAILURE_MODES if k in by}
 
 
+def _robustness(records) -> dict | None:
+    """With repeats (``trials: N``, repeats >= 1 shifted by ``pose_noise_mm``): how many
+    posture files pass at their own pose (repeat 0), how many shifted repeats pass, and which
+    files pass every repeat (errors count as misses). None without repeats."""
+    if not any((r.get("repeat") or 0) > 0 for r in records):
+        return None
+    by_file: dict[str, list[tuple[int, bool]]] = {}
+    for r in records:
+        f = str(r["trial_id"]).rsplit("-r", 1)[0]
+        ok = r.get("status") == "ok" and bool(r.get("passed"))
+        by_file.setdefault(f, []).append((int(r.get("repeat") or 0), ok))
+    nominal = sorted(f for f, v in by_file.items() if any(k == 0 and p for k, p in v))
+    shifted = [p for v in by_file.values() for k, p in v if k > 0]
+    every = sorted(f for f, v in by_file.items() if all(p for _, p in v))
+    return {"files": len(by_file),
+            "nominal_passed": len(nominal),
+            "shifted_repeats_passed": f"{sum(shifted)}/{len(shifted)}",
+            "every_repeat_passed": len(every),
+            "every_repeat_files": every,
+            # passed at the nominal pose but lost at least one shifted repeat
+            "fragile_files": [f for f in nominal if f not in every]}
+
+
 def summarize(config, records):
+    out = _summary(config, records)
+    robust = _robustness(records)
+    if robust is not None:
+        out["robustness"] = robust
+    return out
+
+
+def _summary(config, records):
     ok = [r for r in records if r.get("status") == "ok"]
     by_cat: dict[str, list[int]] = {}
     for r in ok:
