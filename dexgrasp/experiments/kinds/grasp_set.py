@@ -218,14 +218,6 @@ def _robustness(records) -> dict | None:
 
 
 def summarize(config, records):
-    out = _summary(config, records)
-    robust = _robustness(records)
-    if robust is not None:
-        out["robustness"] = robust
-    return out
-
-
-def _summary(config, records):
     ok = [r for r in records if r.get("status") == "ok"]
     by_cat: dict[str, list[int]] = {}
     for r in ok:
@@ -233,25 +225,29 @@ def _summary(config, records):
         by_cat.setdefault(c, [0, 0])
         by_cat[c][0] += bool(r["passed"])
         by_cat[c][1] += 1
-    return {"protocol": config["params"]["protocol"],
-            "passed": sum(bool(r["passed"]) for r in ok), "total": len(records),
-            "by_category": {k: f"{v[0]}/{v[1]}" for k, v in sorted(by_cat.items())},
-            "by_type": _rate(ok, "feix_type"), "by_object": _rate(ok, "object"),
-            "failure_modes": _failure_modes(records),
-            "failures": {r["trial_id"]: r.get("reason") for r in records if not r["passed"]},
-            # approaches that run into the object (> 1 N while the palm moves in; the fixture
-            # carries it): a free object would be knocked away (see the dexgraspbench preset)
-            "approach_contact": {r["trial_id"]: r["metrics"]["approach_contact_n"] for r in ok
-                                 if (r["metrics"].get("approach_contact_n") or 0.0) > 1.0},
-            # passes by their weakest expected contact [N], thinnest first: the contact rule
-            # needs more than CONTACT_FORCE_N (1 mN), so the first few hold by a thread
-            "pass_contact_margin_n": dict(sorted(
-                ((r["trial_id"], r["metrics"]["contact_margin_n"]) for r in ok
-                 if r["passed"] and r["metrics"].get("contact_margin_n") is not None),
-                key=lambda kv: kv[1])),
-            "median_epsilon": float(np.median([r["metrics"]["epsilon"] for r in ok
-                                               if r["metrics"].get("epsilon") is not None]))
-            if ok else None}
+    out = {"protocol": config["params"]["protocol"],
+           "passed": sum(bool(r["passed"]) for r in ok), "total": len(records),
+           "by_category": {k: f"{v[0]}/{v[1]}" for k, v in sorted(by_cat.items())},
+           "by_type": _rate(ok, "feix_type"), "by_object": _rate(ok, "object"),
+           "failure_modes": _failure_modes(records),
+           "failures": {r["trial_id"]: r.get("reason") for r in records if not r["passed"]},
+           # approaches that run into the object (> 1 N while the palm moves in; the fixture
+           # carries it): a free object would be knocked away (see the dexgraspbench preset)
+           "approach_contact": {r["trial_id"]: r["metrics"]["approach_contact_n"] for r in ok
+                                if (r["metrics"].get("approach_contact_n") or 0.0) > 1.0},
+           # passes by their weakest expected contact [N], thinnest first: the contact rule
+           # needs more than CONTACT_FORCE_N (1 mN), so the first few hold by a thread
+           "pass_contact_margin_n": dict(sorted(
+               ((r["trial_id"], r["metrics"]["contact_margin_n"]) for r in ok
+                if r["passed"] and r["metrics"].get("contact_margin_n") is not None),
+               key=lambda kv: kv[1])),
+           "median_epsilon": float(np.median([r["metrics"]["epsilon"] for r in ok
+                                              if r["metrics"].get("epsilon") is not None]))
+           if ok else None}
+    robust = _robustness(records)   # only with palm-shifted repeats
+    if robust is not None:
+        out["robustness"] = robust
+    return out
 
 
 def plots(config, records, run_dir):
