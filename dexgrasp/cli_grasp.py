@@ -67,7 +67,29 @@ def library_check(files, protocol, render, motors, spec, as_json):
                        f"shift {fmt(res.release_shift_mm, 'mm')}")
             for why in res.reasons:
                 click.echo(f"      {why}")
+            push = _release_push_line(res)
+            if push and not res.passed:
+                click.echo(f"      {push}")
     if as_json:
         click.echo(json.dumps(out, indent=2, default=str))
     if failed:
         raise click.exceptions.Exit(1)
+
+
+#: ``library check`` names the digits' pushes when the fixture carried more than this [N]
+RELEASE_PUSH_N = 2.0
+
+
+def _release_push_line(res) -> str | None:
+    """What the fixture was holding the object against when it let go: the net force and
+    each digit's share [N, palm frame; +x palmar, +y radial, +z distal], strongest first, so
+    a user sees whether any digit opposes the others (``None`` below ``RELEASE_PUSH_N``)."""
+    if not res.release_net_force_n or res.release_net_force_n < RELEASE_PUSH_N:
+        return None
+    parts = sorted((res.release_digit_force_palm_n or {}).items(),
+                   key=lambda kv: -sum(v * v for v in kv[1]))
+    each = ", ".join(f"{d} ({', '.join(f'{v:.1f}' for v in f)})" for d, f in parts
+                     if sum(v * v for v in f) > 1e-4)
+    return (f"at release the hand pushed the object with {res.release_net_force_n:.1f} N "
+            f"(palm frame, N): {each}")
+

@@ -138,7 +138,14 @@ def test_a_guarded_approach_stops_a_palm_that_errs_into_the_object(base):
 
 def test_protocol_presets_are_named_and_differ_from_the_default():
     assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard", "lenient",
-                              "guarded"}
+                              "guarded", "gentle"}
+    # ``gentle`` is the default with a fixture that lets go gradually, nothing else
+    assert dataclasses.replace(get_protocol("gentle"), name="dexgrasp",
+                               description=get_protocol("dexgrasp").description,
+                               release_ramp_s=0.0) == get_protocol("dexgrasp")
+    assert get_protocol("gentle").release_ramp_s > 0
+    with pytest.raises(ValueError, match="release_ramp_s"):   # a ramp needs a fixture to ramp
+        dataclasses.replace(get_protocol("dexgraspbench"), release_ramp_s=0.5)
     assert dataclasses.replace(get_protocol("guarded"), name="dexgrasp",
                                description=get_protocol("dexgrasp").description,
                                approach_guard_n=None) == get_protocol("dexgrasp")
@@ -266,6 +273,12 @@ def test_net_force_at_release_is_the_sum_of_the_contact_forces(pinch_result):
     assert pinch_result.release_net_force_n == pytest.approx(np.linalg.norm(F), abs=1e-3)
     total = sum(pinch_result.squeeze_contact_links.values())
     assert pinch_result.release_net_force_n <= (1.0 + 0.8) * total + 1e-6
+    # per digit, force and torque: the forces sum to the net force (the same contacts), and
+    # only digits that touch appear
+    Fd = pinch_result.release_digit_force_palm_n
+    assert set(Fd) <= {"thumb", "index", "middle", "ring", "little", "palm"} and Fd
+    np.testing.assert_allclose(np.sum([v for v in Fd.values()], axis=0), F, atol=2e-3)
+    assert set(pinch_result.release_digit_torque_palm_nm) == set(Fd)
 
 
 def test_dexgraspbench_closes_on_a_free_object(base):
@@ -279,6 +292,18 @@ def test_dexgraspbench_closes_on_a_free_object(base):
     assert res.passed, res.reasons
     assert set(res.per_direction) == {"+z"}
     assert res.approach_contact_n is not None
+
+
+def test_gentle_release_lets_the_fixture_go_gradually(base):
+    """``gentle``: the fixture's force limit ramps to 0 over ``release_ramp_s`` while the
+    digits hold the squeeze. The large-diameter wrap, whose palm and fingers oppose, holds the
+    cylinder through it (one push, +z, to keep the suite short) and the release moves it a few
+    mm at most; the check records the digits' forces at the start of the ramp."""
+    proto = dataclasses.replace(get_protocol("gentle"), directions=("+z",))
+    res = check_posture(base, proto)
+    assert res.passed, res.reasons
+    assert res.release_shift_mm is not None and res.release_shift_mm < 10.0
+    assert "palm" in res.release_digit_force_palm_n
 
 
 def test_a_lost_object_is_pictured_before_release(pinch):
@@ -324,3 +349,22 @@ def test_release_shift_tells_a_staged_pinch_from_one_the_object_falls_into():
     assert a.squeeze_contact_links.get("middle_middle", 0.0) > 5.0   # jammed on the coin
     assert "middle_middle" not in b.squeeze_contact_links
     assert a.release_shift_mm > 10.0 > 3.0 > b.release_shift_mm
+
+
+def test_library_check_names_the_digits_that_pushed_the_object_at_release():
+    """A failing ``library check`` line names what the fixture held the object against when it
+    let go, strongest digit first, so that two digits pushing the same way (no opposition)
+    show; nothing below 2 N, and nothing for a digit that did not push."""
+    from dexgrasp.cli_grasp import _release_push_line
+    from dexgrasp.grasping.check import PostureResult
+    res = PostureResult("f", 21, "o", "dexgrasp", release_net_force_n=31.1,
+                        release_digit_force_palm_n={"middle": [3.4, -3.6, -0.1],
+                                                    "ring": [5.8, -12.2, -10.3],
+                                                    "thumb": [6.3, -8.5, -1.3],
+                                                    "palm": [0.0, 0.0, 0.0]})
+    line = _release_push_line(res)
+    assert line.startswith("at release the hand pushed the object with 31.1 N")
+    assert line.index("ring (5.8, -12.2, -10.3)") < line.index("thumb") < line.index("middle")
+    assert "palm (" not in line
+    assert _release_push_line(dataclasses.replace(res, release_net_force_n=1.5)) is None
+    assert _release_push_line(dataclasses.replace(res, release_net_force_n=None)) is None

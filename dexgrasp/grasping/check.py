@@ -67,6 +67,13 @@ class PostureResult:
     #: enclosing wrap absorbs (a diagnostic, not a pass criterion)
     release_net_force_palm_n: list[float] | None = None
     release_net_force_n: float | None = None
+    #: the same at the same instant per digit (``thumb`` ... ``little``, ``palm``): the force
+    #: [N] and the torque about the object's centre of mass [N m] its contacts put on the
+    #: object, in the palm frame: which digits the fixture was holding the object against,
+    #: and whether any digit opposes them (#21 Tripod Variation on the opposed thumb: ring and
+    #: thumb both push along palm -y, so no squeeze of theirs balances) (None: no fixture)
+    release_digit_force_palm_n: dict[str, list[float]] | None = None
+    release_digit_torque_palm_nm: dict[str, list[float]] | None = None
     #: peak summed hand-object normal force [N] during the pregrasp stage (the palm's approach),
     #: and the links that touched then: an approach that runs into the object. The fixture
     #: carries it, so ``dexgrasp`` fails it above ``Protocol.max_approach_contact_n``; a free
@@ -161,16 +168,40 @@ def _tip_forces(r, cps, spec) -> dict[str, float]:
     return out
 
 
+def _contact_force(c) -> np.ndarray:
+    """The force [N, world] one PyBullet contact point of the hand (body A) puts on the object
+    (body B): its normal force (along ``contactNormalOnB``, from the object towards the hand,
+    reversed) plus its two friction forces (PyBullet reports them as acting on body A, the
+    hand; the object gets the reaction)."""
+    return -c[9] * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
+
+
 def _net_force_palm(r, body) -> np.ndarray:
-    """Net force [N] of the hand's contacts on ``body``, in the palm frame: each contact's
-    normal force (along ``contactNormalOnB``, from the object towards the hand, reversed) plus
-    its two friction forces (PyBullet reports them as acting on body A, the hand; the object
-    gets the reaction)."""
+    """Net force [N] of the hand's contacts on ``body``, in the palm frame."""
     F = np.zeros(3)
     for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
-        F += -c[9] * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
+        F += _contact_force(c)
     from dexgrasp.sim.pybullet_hand import palm_pose
     return palm_pose(r.hand)[:3, :3].T @ F
+
+
+def _digit_wrenches_palm(r, body) -> tuple[dict, dict]:
+    """Per digit (``digit_of`` its link; the palm is one), the force [N] and the torque about
+    the object's centre of mass [N m] its contacts put on ``body``, both in the palm frame."""
+    from dexgrasp.library.posture import digit_of
+    from dexgrasp.sim.pybullet_hand import palm_pose
+    R = palm_pose(r.hand)[:3, :3]
+    com = _object_com(r, body)
+    names = {v: k for k, v in r.hand.link_index.items()}
+    F: dict[str, np.ndarray] = {}
+    T: dict[str, np.ndarray] = {}
+    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+        d = digit_of(names.get(c[3], "palm"))
+        f = _contact_force(c)
+        F[d] = F.get(d, np.zeros(3)) + f
+        T[d] = T.get(d, np.zeros(3)) + np.cross(np.asarray(c[6]) - com, f)
+    return ({d: [round(float(v), 4) for v in R.T @ f] for d, f in sorted(F.items())},
+            {d: [round(float(v), 6) for v in R.T @ t] for d, t in sorted(T.items())})
 
 
 def _contact_n(r, body) -> float:
@@ -331,11 +362,17 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
             r.grasp_snapshot = r.save()
         T_release = None
+        squeeze = kf[-1].actuators
         if fix is not None:
             _record_release(res, r, body)
             T_release = _object_in_palm(r, body)
+            if proto.release_ramp_s > 0:
+                tr = _ramp_release(r, fix, squeeze, proto.release_ramp_s,
+                                   res.release_net_force_n, hold_power)
+                if tr.status != "ok":
+                    res.reasons.append(f"release: {tr.reason}")
+                    return (res, r) if keep_open else res
             p.removeConstraint(fix, physicsClientId=r.cid)
-        squeeze = kf[-1].actuators
         tr = r.run([Keyframe(squeeze, proto.settle_s, powered=hold_power, label="settle")])
         if tr.status != "ok":
             res.reasons.append(f"settle: {tr.reason}")
@@ -417,10 +454,32 @@ def _record_approach(res, r, tr, t_end) -> None:
                                   if f > CONTACT_FORCE_N]
 
 
+#: steps of a gradual release (``Protocol.release_ramp_s``): the fixture's force limit is
+#: lowered this many times, evenly
+RAMP_STEPS = 20
+
+
+def _ramp_release(r, fix, squeeze, ramp_s, force_n, powered):
+    """Let the fixture go over ``ramp_s``: its force limit falls in :data:`RAMP_STEPS` even
+    steps from the force it carried at release (``force_n`` [N], at least 0.1 N) to 0, the
+    digits held at their squeeze targets; the rollout's result of the last piece."""
+    from dexgrasp.sim.rollout import Keyframe
+    f0 = max(float(force_n or 0.0), 0.1)
+    tr = None
+    for i in range(RAMP_STEPS):
+        p.changeConstraint(fix, maxForce=f0 * (1.0 - i / RAMP_STEPS), physicsClientId=r.cid)
+        tr = r.run([Keyframe(squeeze, ramp_s / RAMP_STEPS, powered=powered, label="release")])
+        if tr.status != "ok":
+            break
+    return tr
+
+
 def _record_release(res, r, body) -> None:
     F = _net_force_palm(r, body)
     res.release_net_force_palm_n = [round(float(v), 4) for v in F]
     res.release_net_force_n = round(float(np.linalg.norm(F)), 4)
+    res.release_digit_force_palm_n, res.release_digit_torque_palm_nm = \
+        _digit_wrenches_palm(r, body)
 
 
 def _quality(pts, nrm, mu, com):

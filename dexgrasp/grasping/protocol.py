@@ -33,7 +33,12 @@ with a guarded approach: the arm stops moving in once the hand presses the objec
 ``GUARD_N``, as a real arm on its wrist force sensor, so a palm pose that errs into the object,
 as the palm noise of ``--set trials=3`` makes it, stops short instead of driving in; the result
 records how far short, ``approach_stop_mm``) and ``lenient`` (the default without the approach
-criterion: the protocol as it was before 2026-12-17, for comparison with earlier runs).
+criterion: the protocol as it was before 2026-12-17, for comparison with earlier runs) and
+``gentle`` (the default with a fixture that lets go over ``GENTLE_RELEASE_S``, its force limit
+ramped down from the force it carries: the default's fixture vanishes within one step, so a
+squeeze whose digits do not balance flings a light object; with a gradual release the object
+moves to where the digits balance, if there is such a place, as when a person hands the
+object over; release_shift_mm then measures from the start of the ramp).
 """
 
 from __future__ import annotations
@@ -82,6 +87,10 @@ class Protocol:
     #                                    soon as the hand-object force exceeds this [N], as a
     #                                    real arm on its wrist force sensor does; None: the
     #                                    virtual arm follows the planned approach regardless
+    release_ramp_s: float = 0.0        # > 0: the fixture lets go over this long [s] (its
+    #                                    force limit ramped from the force it carries to 0,
+    #                                    the digits holding the squeeze) instead of at once;
+    #                                    only with release "settle"
     fail_fast: bool = False            # stop at the first failure (screening in dexgrasp
     #                                    plan); a grasp that only misses an expected
     #                                    contact, with the object still touched, runs
@@ -91,6 +100,9 @@ class Protocol:
         if self.release not in RELEASES:
             raise ValueError(f"protocol {self.name}: release '{self.release}' not one of "
                              f"{', '.join(RELEASES)}")
+        if self.release_ramp_s < 0 or (self.release_ramp_s > 0 and self.release != "settle"):
+            raise ValueError(f"protocol {self.name}: release_ramp_s {self.release_ramp_s:g} "
+                             "needs release 'settle' and a value >= 0")
         if self.drift_reference not in DRIFT_REFERENCES:
             raise ValueError(f"protocol {self.name}: drift_reference '{self.drift_reference}' "
                              f"not one of {', '.join(DRIFT_REFERENCES)}")
@@ -100,6 +112,10 @@ class Protocol:
         d["world_overrides"] = dict(self.world_overrides)
         return d
 
+
+#: ``gentle`` preset: how long the fixture takes to let go [s], about as long as a hand that
+#: gives an object to another takes to open
+GENTLE_RELEASE_S = 0.5
 
 #: ``guarded`` preset: the wrist force at which the arm stops moving in [N], half the approach
 #: criterion's 1 N so the few steps the arm needs to stop stay within it
@@ -131,6 +147,12 @@ PROTOCOLS = {
                                    f"stops moving in once the hand presses the object with "
                                    f"{GUARD_N:g} N (a wrist force sensor), so a palm pose "
                                    "that errs into the object stops short of it instead"),
+    "gentle": replace(_DEFAULT, name="gentle", release_ramp_s=GENTLE_RELEASE_S,
+                      description="the dexgrasp protocol with a fixture that lets go over "
+                                  f"{GENTLE_RELEASE_S:g} s (its force limit ramped from the "
+                                  "force it carries to 0) instead of at once, as a hand that "
+                                  "passes the object over: an unbalanced squeeze moves the "
+                                  "object to where the digits balance, if they can"),
     "lenient": replace(_DEFAULT, name="lenient", max_approach_contact_n=None,
                        description="the dexgrasp protocol without the approach criterion (the "
                                    "fixture carries what the approach presses), as before "
