@@ -176,18 +176,10 @@ def _contact_force(c) -> np.ndarray:
     return -c[9] * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
 
 
-def _net_force_palm(r, body) -> np.ndarray:
-    """Net force [N] of the hand's contacts on ``body``, in the palm frame."""
-    F = np.zeros(3)
-    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
-        F += _contact_force(c)
-    from dexgrasp.sim.pybullet_hand import palm_pose
-    return palm_pose(r.hand)[:3, :3].T @ F
-
-
 def _digit_wrenches_palm(r, body) -> tuple[dict, dict]:
     """Per digit (``digit_of`` its link; the palm is one), the force [N] and the torque about
-    the object's centre of mass [N m] its contacts put on ``body``, both in the palm frame."""
+    the object's centre of mass [N m] its contacts put on ``body``, both in the palm frame
+    (arrays; they sum to the hand's net force and torque on the object)."""
     from dexgrasp.library.posture import digit_of
     from dexgrasp.sim.pybullet_hand import palm_pose
     R = palm_pose(r.hand)[:3, :3]
@@ -200,8 +192,8 @@ def _digit_wrenches_palm(r, body) -> tuple[dict, dict]:
         f = _contact_force(c)
         F[d] = F.get(d, np.zeros(3)) + f
         T[d] = T.get(d, np.zeros(3)) + np.cross(np.asarray(c[6]) - com, f)
-    return ({d: [round(float(v), 4) for v in R.T @ f] for d, f in sorted(F.items())},
-            {d: [round(float(v), 6) for v in R.T @ t] for d, t in sorted(T.items())})
+    return ({d: R.T @ f for d, f in sorted(F.items())},
+            {d: R.T @ t for d, t in sorted(T.items())})
 
 
 def _contact_n(r, body) -> float:
@@ -475,11 +467,13 @@ def _ramp_release(r, fix, squeeze, ramp_s, force_n, powered):
 
 
 def _record_release(res, r, body) -> None:
-    F = _net_force_palm(r, body)
+    Fd, Td = _digit_wrenches_palm(r, body)
+    F = sum(Fd.values(), np.zeros(3))
     res.release_net_force_palm_n = [round(float(v), 4) for v in F]
     res.release_net_force_n = round(float(np.linalg.norm(F)), 4)
-    res.release_digit_force_palm_n, res.release_digit_torque_palm_nm = \
-        _digit_wrenches_palm(r, body)
+    res.release_digit_force_palm_n = {d: [round(float(v), 4) for v in f] for d, f in Fd.items()}
+    res.release_digit_torque_palm_nm = {d: [round(float(v), 6) for v in t]
+                                        for d, t in Td.items()}
 
 
 def _quality(pts, nrm, mu, com):
