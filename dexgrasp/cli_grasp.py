@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 
 import click
+import numpy as np
 
 from dexgrasp.cli_library import library_group
 from dexgrasp.grasping.protocol import PROTOCOLS
@@ -67,8 +68,8 @@ def library_check(files, protocol, render, motors, spec, as_json):
                        f"shift {fmt(res.release_shift_mm, 'mm')}")
             for why in res.reasons:
                 click.echo(f"      {why}")
-            push = _release_push_line(res)
-            if push and not res.passed:
+            push = None if res.passed else _release_push_line(res)
+            if push:
                 click.echo(f"      {push}")
     if as_json:
         click.echo(json.dumps(out, indent=2, default=str))
@@ -86,10 +87,9 @@ def _release_push_line(res) -> str | None:
     a user sees whether any digit opposes the others (``None`` below ``RELEASE_PUSH_N``)."""
     if not res.release_net_force_n or res.release_net_force_n < RELEASE_PUSH_N:
         return None
-    parts = sorted((res.release_digit_force_palm_n or {}).items(),
-                   key=lambda kv: -sum(v * v for v in kv[1]))
-    each = ", ".join(f"{d} ({', '.join(f'{v:.1f}' for v in f)})" for d, f in parts
-                     if sum(v * v for v in f) > 1e-4)
+    size = {d: float(np.linalg.norm(f)) for d, f in (res.release_digit_force_palm_n or {}).items()}
+    each = ", ".join(f"{d} ({', '.join(f'{v:.1f}' for v in res.release_digit_force_palm_n[d])})"
+                     for d in sorted(size, key=size.get, reverse=True) if size[d] > 0.01)
     return (f"at release the hand pushed the object with {res.release_net_force_n:.1f} N "
             f"(palm frame, N): {each}")
 

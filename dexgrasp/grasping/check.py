@@ -187,7 +187,7 @@ def _digit_wrenches_palm(r, body) -> tuple[dict, dict]:
     names = {v: k for k, v in r.hand.link_index.items()}
     F: dict[str, np.ndarray] = {}
     T: dict[str, np.ndarray] = {}
-    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=body, physicsClientId=r.cid):
+    for c in _contact_points(r, body):
         d = digit_of(names.get(c[3], "palm"))
         f = _contact_force(c)
         F[d] = F.get(d, np.zeros(3)) + f
