@@ -4,6 +4,12 @@ Run: ``python benchmarks/bench_kinematics.py [--n 1000000] [--baseline-n 300] [-
 Both measurements are taken in the same run, on one core (BLAS threads pinned to 1), and the
 speed is reported as a ratio to the baseline. Targets (issue 2): >= 1,000,000 configurations/s,
 >= 1000x the root-finding baseline, round-trip error <= 1e-9 rad.
+
+The planners (``plan pad``, ``hand opposition``, ``hand kapandji``) evaluate one configuration
+at a time inside least squares, so the run also times one-configuration forward kinematics
+(all 20 joint rotations in one vectorised step, against the joint-by-joint loop it replaced,
+which is kept here as the baseline; the poses must agree to the bit, so no planner's result
+moves).
 """
 
 from __future__ import annotations
@@ -100,6 +106,32 @@ def best_time(fn, repeat):
     return min(times)
 
 
+def loop_forward(chain, q) -> dict:
+    """The joint-by-joint forward kinematics :meth:`HandChain.forward` used before it
+    vectorised the joint rotations (the benchmark's baseline)."""
+    from dexgrasp.kinematics.chain import _axis_angle
+    poses = {"palm": np.eye(4)}
+    for j, col in zip(chain.joints, chain._index, strict=True):
+        T = j.origin.copy()
+        T[:3, :3] = j.origin[:3, :3] @ _axis_angle(j.axis, q[col])
+        poses[j.child] = poses[j.parent] @ T
+    for t in chain.tips:
+        poses[t.name] = poses[t.parent] @ t.origin
+    return poses
+
+
+def single_config(kin, seed: int, n: int = 300) -> dict:
+    """Per-call time [us] of one-configuration FK, vectorised and joint by joint."""
+    A = kin.sample_actuators(n, seed=seed)
+    Q = kin.actuators_to_joints(A, check=False)
+    fk_new = best_time(lambda: [kin.chain.forward(q) for q in Q], 3) / n
+    fk_old = best_time(lambda: [loop_forward(kin.chain, q) for q in Q], 3) / n
+    same_bits = all(np.array_equal(kin.chain.forward(q)[k], v)
+                    for q in Q[:50] for k, v in loop_forward(kin.chain, q).items())
+    return {"fk_us": fk_new * 1e6, "fk_loop_us": fk_old * 1e6, "fk_ratio": fk_old / fk_new,
+            "fk_bit_identical": bool(same_bits), "n": n}
+
+
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1_000_000, help="configurations, closed form")
@@ -122,7 +154,9 @@ def main(argv=None) -> dict:
 
     q = kin.actuators_to_joints(a)
     rt = float(np.max(np.abs(kin.joints_to_actuators(q) - a)))
+    one = single_config(kin, args.seed)
     res = {
+        "single_config": one,
         "configs_per_s_closed_form": rate,
         "configs_per_s_scipy_root": rate_root,
         "speed_ratio": rate / rate_root,
@@ -140,6 +174,9 @@ def main(argv=None) -> dict:
         print(f"speed ratio                      : {rate / rate_root:14,.0f} x")
         print(f"FK/IK round-trip max error       : {rt:14.3e} rad")
         print(f"closed form vs root, max diff    : {agree:14.3e} rad")
+        print(f"one-configuration FK             : {one['fk_us']:10.1f} us, joint loop "
+              f"{one['fk_loop_us']:.1f} us: {one['fk_ratio']:.2f} x "
+              f"(bit-identical: {one['fk_bit_identical']})")
     return res
 
 

@@ -193,3 +193,23 @@ def test_chain_fk_tips_in_palm_frame_open_pose():
         R = T[:3, :3]
         np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
         assert np.linalg.det(R) == pytest.approx(1.0)
+
+
+@settings(max_examples=50, deadline=None)
+@given(batch)
+def test_batched_fk_is_each_row_fk_to_the_bit(u):
+    """HandChain.forward turns all 20 joints in one vectorised step: a batch's poses are each
+    row's own poses exactly (no rounding may differ, or a planner's search path would), and
+    each link's pose is its parent's times the joint's origin and rotation (the URDF
+    convention, Rodrigues about the joint axis in the child frame)."""
+    from dexgrasp.kinematics.chain import _axis_angle
+    q = KIN.actuators_to_joints(_scale(u))
+    P = KIN.forward(q)
+    for i in range(len(q)):
+        Pi = KIN.forward(q[i])
+        for name, T in Pi.items():
+            assert np.array_equal(P[name][i], T), name
+        for j, col in zip(KIN.chain.joints, KIN.chain._index, strict=True):
+            local = j.origin.copy()
+            local[:3, :3] = j.origin[:3, :3] @ _axis_angle(j.axis, q[i, col])
+            assert np.array_equal(Pi[j.child], Pi[j.parent] @ local), j.name

@@ -199,22 +199,39 @@ def pinch_opposition(kin, *, gaps_mm=DEFAULT_GAPS_MM, mu: float | None = None, s
     if mu is None:
         from dexgrasp.sim.world import WorldConfig
         mu = WorldConfig().friction
-    hc = HandCollision(kin.spec)
     cone = float(np.degrees(np.arctan(mu)))
+    hand = repr((kin.spec.path, kin.spec.raw.data))
+    hc = None
     out = []
     for fi, f in enumerate(fingers):
-        warm: dict[str, list] = {"open": [], "curled": []}   # solutions of the other gaps
-        for gi, g in enumerate(gaps_mm):
-            tries = []
-            for k, others in enumerate(("open", "curled")):
-                pr, u = _solve(kin, hc, f, float(g) * 1e-3, cone,
-                               np.random.default_rng([seed, fi, gi, k]), n_starts, others,
-                               warm[others])
-                warm[others].append(u)
-                tries.append(pr)
-            # collision-free first, then the larger margin
-            out.append(max(tries, key=lambda t: (t.collision_free, t.margin_deg)))
+        key = (hand, f, fi, tuple(float(g) for g in gaps_mm), seed, n_starts, float(mu))
+        if key not in _PINCH_CACHE:
+            if hc is None:
+                hc = HandCollision(kin.spec)
+            _PINCH_CACHE[key] = _finger_pinches(kin, hc, f, fi, gaps_mm, cone, seed, n_starts)
+        out += _PINCH_CACHE[key]
     return OppositionResult(float(mu), cone, seed, tuple(out))
+
+
+# A finger's pinches depend only on the hand, the gaps, the seed and the friction cone, and
+# take seconds to solve; planners ask for the same ones again (`plan pad` over a library).
+_PINCH_CACHE: dict[tuple, list[PinchResult]] = {}
+
+
+def _finger_pinches(kin, hc, f, fi, gaps_mm, cone, seed, n_starts) -> list[PinchResult]:
+    out = []
+    warm: dict[str, list] = {"open": [], "curled": []}   # solutions of the other gaps
+    for gi, g in enumerate(gaps_mm):
+        tries = []
+        for k, others in enumerate(("open", "curled")):
+            pr, u = _solve(kin, hc, f, float(g) * 1e-3, cone,
+                           np.random.default_rng([seed, fi, gi, k]), n_starts, others,
+                           warm[others])
+            warm[others].append(u)
+            tries.append(pr)
+        # collision-free first, then the larger margin
+        out.append(max(tries, key=lambda t: (t.collision_free, t.margin_deg)))
+    return out
 
 
 def facing_axes(kin, *, fingers=LONG_FINGERS, n_samples: int = 2000,

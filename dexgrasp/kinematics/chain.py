@@ -53,11 +53,12 @@ class FixedFrame:
 
 
 def _axis_angle(axis: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) about a fixed unit ``axis`` by angles ``q`` (...)."""
+    """Rotation matrices (..., 3, 3) about a fixed unit ``axis`` by angles ``q`` (...);
+    ``axis`` may be (3, n), one axis per last entry of ``q`` (..., n)."""
     x, y, z = axis
     c, s = np.cos(q), np.sin(q)
     C = 1.0 - c
-    R = np.empty(q.shape + (3, 3))
+    R = np.empty(np.broadcast_shapes(q.shape, np.shape(x)) + (3, 3))
     R[..., 0, 0] = c + x * x * C
     R[..., 0, 1] = x * y * C - z * s
     R[..., 0, 2] = x * z * C + y * s
@@ -95,6 +96,14 @@ class HandChain:
         self.tips: tuple[FixedFrame, ...] = tuple(tips)
         self.link_names: tuple[str, ...] = ("palm",) + tuple(j.child for j in self.joints)
         self._index = [order[j.name] for j in self.joints]
+        # per joint, for one vectorised Rodrigues step over all 20 at once (forward(); the
+        # same arithmetic as _axis_angle, element by element, so the poses agree to the bit)
+        self._axes = np.array([j.axis for j in self.joints]).T           # (3, 20)
+        self._origins = np.array([j.origin for j in self.joints])        # (20, 4, 4)
+        self._origin_R = self._origins[:, :3, :3]
+        self._cols = np.array(self._index)
+        pos = {"palm": -1} | {j.child: i for i, j in enumerate(self.joints)}
+        self._parent = [pos[j.parent] for j in self.joints]
 
     def forward(self, q) -> dict[str, np.ndarray]:
         """Joint angles ``q`` (..., 20) [rad] -> ``{link or tip name: T_palm_link (..., 4, 4)}``.
@@ -105,14 +114,15 @@ class HandChain:
         if q.shape[-1] != len(JOINT_NAMES):
             raise ValueError(f"expected (..., {len(JOINT_NAMES)}) joint angles, got {q.shape}")
         batch = q.shape[:-1]
-        eye = np.broadcast_to(np.eye(4), batch + (4, 4))
-        poses = {"palm": eye}
-        for j, col in zip(self.joints, self._index, strict=True):
-            parent = poses[j.parent]
-            T = np.empty(batch + (4, 4))
-            T[...] = j.origin
-            T[..., :3, :3] = j.origin[:3, :3] @ _axis_angle(j.axis, q[..., col])
-            poses[j.child] = parent @ T
+        local = np.empty(batch + self._origins.shape)
+        local[...] = self._origins
+        local[..., :3, :3] = self._origin_R @ _axis_angle(self._axes, q[..., self._cols])
+        poses = {"palm": np.broadcast_to(np.eye(4), batch + (4, 4))}
+        chain: list[np.ndarray] = []
+        for i, (j, p) in enumerate(zip(self.joints, self._parent, strict=True)):
+            T = local[..., i, :, :]
+            chain.append(T if p < 0 else chain[p] @ T)
+            poses[j.child] = chain[-1]
         for t in self.tips:
             poses[t.name] = poses[t.parent] @ t.origin
         return poses
