@@ -12,7 +12,7 @@ approach:
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 42.55, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 105.16, index_pip: 78.77, middle_mcp: 71.35, middle_pip: 80.72, ring_mcp: 35.05, ring_pip: 75.69, little_mcp: 11.64, little_pip: 61.25}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 37.55, thumb_mcp: 12.0, thumb_ip: 80.0, index_mcp: 110.16, index_pip: 83.77, middle_mcp: 76.35, middle_pip: 85.72, ring_mcp: 40.05, ring_pip: 80.69, little_mcp: 16.64, little_pip: 66.25}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 30.55, thumb_mcp: 12.0, thumb_ip: 80.0, index_mcp: 117.16, index_pip: 89.02, middle_mcp: 83.35, middle_pip: 89.02, ring_mcp: 47.05, ring_pip: 87.69, little_mcp: 23.64, little_pip: 73.25}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -25,7 +25,6 @@ notes: >-
   closest -0.3 mm before, +0.5 mm after): moved the grasp pose 0.8 mm back along the approach.
   Approach cleared by `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest +0.2 mm
   before, +0.5 mm after): moved the grasp pose 0.3 mm back along the approach. Tuned by
-  `dexgrasp plan tune` (protocol dexgrasp, seed 0, 3 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
-  thumb_cmc, index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp,
-  little_pip stalled; full-protocol result PASS.
+  `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze 12 deg,
+  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS;
+  1 of 2 repeats with the palm shifted by N(0, 0.5 mm) per axis pass.

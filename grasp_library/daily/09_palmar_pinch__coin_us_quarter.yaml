@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_ip: 6, index_mcp: 4, index_pip: 30, middle_mcp: 37.11, middle_pip: 28.67, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 23.94, index_mcp: 8.26, index_pip: 62.24, middle_mcp: 110.0, middle_pip: 85.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 35.94, index_mcp: 20.26, index_pip: 74.24, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 19.8, index_mcp: 7.2, index_pip: 60.88, middle_mcp: 110.0, middle_pip: 85.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_ip: 29.8, index_mcp: 17.2, index_pip: 70.88, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -20,8 +20,10 @@ notes: >-
   Feix #9 Palmar Pinch adapted from 09_palmar_pinch.yaml (coin_us_quarter) to coin_us_quarter
   by `dexgrasp plan adapt`: palm moved 0.0 mm along its normal, backed off 1 mm to clear the
   pregrasp; auto-grasp closing fraction per digit {'thumb': 1.52, 'index': 1.04} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 4 screened rollouts): squeeze file deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg, object centred between the tips;
-  full-protocol result PASS. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
-  mm; closest +1.0 mm before, +2.5 mm after): opened the pregrasp middle x0.34.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach cleared by
+  `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +1.0 mm before, +2.5 mm
+  after): opened the pregrasp middle x0.34. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
+  seed 0, 2 screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction
+  x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_ip, index_mcp, index_pip stalled;
+  full-protocol result PASS; 2 of 2 repeats with the palm shifted by N(0, 0.5 mm) per axis
+  pass.

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 90, index_abd: 25, index_mcp: 10, middle_abd: 8, middle_mcp: 10, ring_abd: 8, ring_mcp: 10, little_abd: 25, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 82.72, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 111.2, index_pip: 69.28, middle_mcp: 115.6, middle_pip: 43.87, ring_mcp: 91.1, ring_pip: 40.1, little_mcp: 82.2, little_pip: 41.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 70.72, thumb_mcp: 12.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 81.28, middle_mcp: 120.0, middle_pip: 55.87, ring_mcp: 103.1, ring_pip: 52.1, little_mcp: 94.2, little_pip: 53.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 81.25, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 105.52, index_pip: 68.93, middle_mcp: 112.69, middle_pip: 42.28, ring_mcp: 85.6, ring_pip: 39.33, little_mcp: 63.88, little_pip: 48.18}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 71.25, thumb_mcp: 12.0, thumb_ip: 80.0, index_mcp: 115.52, index_pip: 78.93, middle_mcp: 120.0, middle_pip: 52.28, ring_mcp: 95.6, ring_pip: 49.33, little_mcp: 73.88, little_pip: 58.18}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,5 +21,8 @@ notes: >-
   `dexgrasp plan adapt`: palm moved 3.1 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 1.04, 'index': 0.92, 'middle': 0.96, 'ring': 1.0, 'little': 1.0} (1 = the
   template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 2 screened rollouts): squeeze 12 deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS.
+  tune` (protocol dexgrasp, seed 0, 6 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc,
+  index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp, little_pip
+  stalled; full-protocol result PASS; 1 of 2 repeats with the palm shifted by N(0, 0.5 mm) per
+  axis pass.

@@ -12,8 +12,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 10.11, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: -7.47, little_mcp: 76.4, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 36.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 114.44, index_pip: 3.25, middle_abd: 10.11, middle_mcp: 120.0, middle_pip: 2.04, ring_abd: -0.53, ring_mcp: 109.88, ring_pip: 0.0, little_abd: -7.47, little_mcp: 101.4, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 48.6, thumb_mcp: 12.0, thumb_ip: 12.0, index_abd: 2.05, index_mcp: 120.0, index_pip: 15.25, middle_abd: 10.11, middle_mcp: 120.0, middle_pip: 14.04, ring_abd: -0.53, ring_mcp: 120.0, ring_pip: 12.0, little_abd: -7.47, little_mcp: 113.4, little_pip: 12.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 36.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 114.44, index_pip: 3.25, middle_abd: 10.11, middle_mcp: 120.0, middle_pip: 2.04, ring_abd: -0.53, ring_mcp: 120.0, ring_pip: 16.0, little_abd: -7.47, little_mcp: 101.4, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 48.6, thumb_mcp: 12.0, thumb_ip: 12.0, index_abd: 2.05, index_mcp: 120.0, index_pip: 15.25, middle_abd: 10.11, middle_mcp: 120.0, middle_pip: 14.04, ring_abd: -0.53, ring_mcp: 120.0, ring_pip: 28.0, little_abd: -7.47, little_mcp: 113.4, little_pip: 12.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
@@ -23,4 +23,8 @@ notes: >-
   1.34} mm from the object's surface (target 1), pad normals {'thumb': 28.0, 'index': 7.4,
   'middle': 6.9, 'ring': 21.6, 'little': 49.8} deg off the direction to it, worst penetration
   0 mm, opposition gap 0, the other fingers open; pregrasp opened 25 deg, approach offset
-  [-40, 0, 0] mm (least sweep clearance 2.4 mm), squeeze 12 deg past the grasp.
+  [-40, 0, 0] mm (least sweep clearance 2.4 mm), squeeze 12 deg past the grasp. Tuned by
+  `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 5 screened rollouts): squeeze file deg,
+  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, ring closed +16 deg
+  further; full-protocol result PASS.
