@@ -92,4 +92,3 @@ def _release_push_line(res) -> str | None:
                      for d in sorted(size, key=size.get, reverse=True) if size[d] > 0.01)
     return (f"at release the hand pushed the object with {res.release_net_force_n:.1f} N "
             f"(palm frame, N): {each}")
-

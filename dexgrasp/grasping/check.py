@@ -134,7 +134,7 @@ def _contacts(r, body, cps=None):
     """Normal force [N] per hand link on ``body``, and the contact points (on the object) and
     normals (into it); ``cps``: the contact points if already queried."""
     links, pts, nrm = {}, [], []
-    names = {v: k for k, v in r.hand.link_index.items()}
+    names = r.hand.link_name
     for c in (_contact_points(r, body) if cps is None else cps):
         if c[9] <= 0:
             continue
@@ -151,7 +151,7 @@ def _tip_forces(r, cps, spec) -> dict[str, float]:
     lies in :func:`dexgrasp.hand.geometry.in_tip_region` of the link)."""
     from dexgrasp.hand.geometry import in_tip_region
     from dexgrasp.sim.pybullet_hand import pose_to_matrix
-    names = {v: k for k, v in r.hand.link_index.items()}
+    names = r.hand.link_name
     out: dict[str, float] = {}
     frames: dict[int, np.ndarray] = {}
     for c in cps:
@@ -184,7 +184,7 @@ def _digit_wrenches_palm(r, body) -> tuple[dict, dict]:
     from dexgrasp.sim.pybullet_hand import palm_pose
     R = palm_pose(r.hand)[:3, :3]
     com = _object_com(r, body)
-    names = {v: k for k, v in r.hand.link_index.items()}
+    names = r.hand.link_name
     F: dict[str, np.ndarray] = {}
     T: dict[str, np.ndarray] = {}
     for c in _contact_points(r, body):

@@ -101,7 +101,6 @@ class HandChain:
         self._axes = np.array([j.axis for j in self.joints]).T           # (3, 20)
         self._origins = np.array([j.origin for j in self.joints])        # (20, 4, 4)
         self._origin_R = self._origins[:, :3, :3]
-        self._cols = np.array(self._index)
         pos = {"palm": -1} | {j.child: i for i, j in enumerate(self.joints)}
         self._parent = [pos[j.parent] for j in self.joints]
 
@@ -116,7 +115,7 @@ class HandChain:
         batch = q.shape[:-1]
         local = np.empty(batch + self._origins.shape)
         local[...] = self._origins
-        local[..., :3, :3] = self._origin_R @ _axis_angle(self._axes, q[..., self._cols])
+        local[..., :3, :3] = self._origin_R @ _axis_angle(self._axes, q[..., self._index])
         poses = {"palm": np.broadcast_to(np.eye(4), batch + (4, 4))}
         chain: list[np.ndarray] = []
         for i, (j, p) in enumerate(zip(self.joints, self._parent, strict=True)):

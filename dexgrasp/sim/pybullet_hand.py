@@ -8,6 +8,7 @@ palm frame, so :func:`link_poses` agrees with :meth:`HandKinematics.forward`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,11 @@ class PyBulletHand:
     joint_index: dict[str, int]
     link_index: dict[str, int]
     T_palm_inertial: np.ndarray = field(repr=False)
+
+    @cached_property
+    def link_name(self) -> dict[int, str]:
+        """PyBullet link index -> link name (``link_index`` inverted; -1 is the palm)."""
+        return {v: k for k, v in self.link_index.items()}
 
     @property
     def joint_indices(self) -> list[int]:

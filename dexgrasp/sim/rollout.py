@@ -174,7 +174,6 @@ class Rollout:
             p.changeConstraint(self.arm, maxForce=2000.0, physicsClientId=self.cid)
         self._wrist_T = base  # the commanded wrist (palm) pose; wrist ramps start here
         self._link_ids = sorted(i for i in self.hand.link_index.values())
-        self._link_names = {v: k for k, v in self.hand.link_index.items()}
         self.channel_hooks: dict[str, Callable[[Rollout], np.ndarray | float]] = {}
         self.step_hooks: list[Callable[[Rollout, float], None]] = []
         #: a guarded move: while a keyframe ramps the wrist, this is asked every step and,
@@ -207,7 +206,7 @@ class Rollout:
 
     @property
     def link_order(self) -> list[str]:
-        return [self._link_names[i] for i in self._link_ids]
+        return [self.hand.link_name[i] for i in self._link_ids]
 
     def _wrist(self, T) -> None:
         from dexgrasp.sim.pybullet_hand import matrix_to_pose
