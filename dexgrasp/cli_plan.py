@@ -236,9 +236,14 @@ def plan_thumb(files, src_spec, seat, standoff_mm, squeeze_deg, dst_spec, seed, 
               help="Also plan this finger onto the object, though no expected-contact group "
                    "lists it (a supporting digit, like the index on a writing tripod's pen); "
                    "the expected contacts are kept. Repeatable.")
+@click.option("--side", "sides", multiple=True, metavar="LINK:FACE",
+              help="That digit touches with the side of a phalanx instead of its pad: LINK a "
+                   "phalanx (index_middle, thumb_proximal, ...), FACE palmar, dorsal, radial "
+                   "or ulnar (e.g. index_middle:radial for a lateral pinch). Repeatable, one "
+                   "per digit.")
 @click.option("--write", is_flag=True, help="Write the planned grasp into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_pad(files, dst_spec, seed, extra, write, as_json):
+def plan_pad(files, dst_spec, seed, extra, sides, write, as_json):
     """Plan the pad grasp of POSTURE_FILE... afresh: the contact digits and the object's
     position solved together so every contact pad sits on the object's surface facing it
     (kinematic; python-fcl collisions). Judge the result with `dexgrasp library check`.
@@ -250,11 +255,22 @@ def plan_pad(files, dst_spec, seed, extra, write, as_json):
     (`dexgrasp hand opposition`), the other fingers open or curled as those have them, and
     from seeded random starts. A digit whose expected-contact group says `region: tip` is
     planned on its fingertip instead (its tip dome on the object, the squeeze driving the
-    tip into it). See dexgrasp.grasping.thumb."""
+    tip into it). With --side LINK:FACE a digit is planned on the middle of that face of one
+    of its phalanges instead (a lateral pinch on the index's radial side). See
+    dexgrasp.grasping.thumb."""
     from dexgrasp.grasping.thumb import synthesize_pad_grasp
+    side_map = {}
+    for opt in sides:
+        link, _, face = opt.partition(":")
+        d = link.split("_")[0]
+        if not face or d in side_map:
+            raise click.BadParameter(f"{opt!r}: give LINK:FACE, at most one per digit",
+                                     param_hint="--side")
+        side_map[d] = (link, face)
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed,
-                                                              extra_digits=tuple(extra)),
+                                                              extra_digits=tuple(extra),
+                                                              sides=side_map),
                    lambda fit: fit._asdict(),
                    lambda fit: (f"pads {dict(zip(fit.digits, fit.distance_mm, strict=True))} "
                                 f"mm, normals {dict(zip(fit.digits, fit.normal_deg, strict=True))}"

@@ -368,3 +368,20 @@ def test_library_check_names_the_digits_that_pushed_the_object_at_release():
     assert "palm (" not in line
     assert _release_push_line(dataclasses.replace(res, release_net_force_n=1.5)) is None
     assert _release_push_line(dataclasses.replace(res, release_net_force_n=None)) is None
+
+
+def test_a_rollout_that_fails_before_its_first_record_is_a_failed_check_not_a_crash():
+    """A rollout that stops at its very first step (a physics blow-up or a flung object before
+    anything is recorded) returns a trace with no samples; the approach record then has
+    nothing to read and leaves the approach force unset (the check fails on the trace's
+    reason) instead of raising on the empty arrays (it did: a ValueError traceback from
+    ``library check``)."""
+    from types import SimpleNamespace
+
+    from dexgrasp.grasping.check import PostureResult, _record_approach
+    from dexgrasp.sim.rollout import Trace
+    res = PostureResult("x.yaml", 16, "prim_card", "dexgrasp")
+    tr = Trace(channels={"t": np.zeros(0), "link_force_n": np.zeros(0)}, status="failed",
+               reason="physics blow-up: non-finite joint state")
+    _record_approach(res, SimpleNamespace(wrist_stopped_t=None, link_order=[]), tr, 0.6)
+    assert res.approach_contact_n is None and res.approach_contact_links == []

@@ -213,3 +213,21 @@ def test_batched_fk_is_each_row_fk_to_the_bit(u):
             local = j.origin.copy()
             local[:3, :3] = j.origin[:3, :3] @ _axis_angle(j.axis, q[i, col])
             assert np.array_equal(Pi[j.child], Pi[j.parent] @ local), j.name
+
+
+@settings(max_examples=200, deadline=None)
+@given(arrays(np.float64, st.integers(1, 40), elements=st.one_of(
+    st.floats(-10.0, 10.0), st.sampled_from([0.0, -0.0, np.pi, -np.pi, 3.0 * np.pi,
+                                             np.nextafter(np.pi, 0.0), np.nan]))))
+def test_wrap_is_the_remainder_formula_to_the_bit(x):
+    """``wrap`` skips the remainder for arrays already in range: the result must be
+    ``(x + pi) % 2pi - pi`` bit for bit (NaN where it is NaN), in range and out, so no
+    linkage output, and no planner result built on them, moves; a scalar too."""
+    from dexgrasp.kinematics._common import wrap
+    ref = (x + np.pi) % (2.0 * np.pi) - np.pi
+    got = wrap(x)
+    assert np.array_equal(got, ref, equal_nan=True)
+    assert np.array_equal(np.signbit(got), np.signbit(ref))
+    inside = np.clip(np.nan_to_num(x), -3.0, 3.0)     # the fast path
+    assert np.array_equal(wrap(inside), (inside + np.pi) % (2.0 * np.pi) - np.pi)
+    assert wrap(float(inside[0])) == (float(inside[0]) + np.pi) % (2.0 * np.pi) - np.pi

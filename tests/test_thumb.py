@@ -266,3 +266,92 @@ def test_opposition_refinement_pulls_an_opposable_thumb_into_opposition(monkeypa
     assert on.penetration_mm <= 0.5 and on.opposition_gap <= th._GAP_OK
     assert on.opposition_gap < off.opposition_gap
     assert max(on.distance_mm) <= max(off.distance_mm) + 0.5
+
+
+def test_side_site_is_the_middle_of_a_flat_face_of_the_phalanx(kin):
+    """``side_site``: the point lies on the link's collision mesh (trimesh distance 0), the
+    mesh's face there has the given outward normal, and it sits halfway along the straight
+    part of the segment; a knuckle (no phalanx) or an unknown face is refused."""
+    import trimesh
+
+    from dexgrasp.grasping.thumb import SIDE_FACES, side_site
+    from dexgrasp.hand.geometry import link_collision_meshes
+    meshes = link_collision_meshes(kin.spec)
+    for link, face in [("index_middle", "radial"), ("thumb_proximal", "palmar"),
+                       ("little_distal", "ulnar"), ("ring_proximal", "dorsal")]:
+        pt, n = side_site(kin.spec, link, face)
+        assert n == pytest.approx(SIDE_FACES[face])
+        closest, dist, tri = trimesh.proximity.closest_point(meshes[link], pt[None])
+        assert dist[0] < 1e-9, (link, face)
+        assert meshes[link].face_normals[tri[0]] == pytest.approx(n, abs=1e-6)
+        # a step out along the normal leaves the mesh, a step in enters it
+        assert not meshes[link].contains([pt + 1e-4 * n])[0]
+        assert meshes[link].contains([pt - 1e-4 * n])[0]
+    with pytest.raises(ValueError, match="not a phalanx"):
+        side_site(kin.spec, "index_knuckle", "radial")
+    with pytest.raises(ValueError, match="face must be one of"):
+        side_site(kin.spec, "index_middle", "top")
+
+
+LATERAL = Path(__file__).parents[1] / "grasp_library" / "feix_opposed_thumb" / "16_lateral.yaml"
+OPPOSED_SPEC = Path(__file__).parents[1] / "dexgrasp" / "hand" / "data" / \
+    "dexlink_opposed_thumb.yaml"
+
+
+def test_side_grasp_lays_the_card_flat_on_the_index_side_and_closes_by_abduction():
+    """``plan pad --side index_middle:radial`` on #16 Lateral (opposed thumb): the thumb pad
+    and the middle of the index's middle phalanx's radial face end 1 mm off the card, facing
+    it; the card, turned so its thin axis lies along that face's normal, is between them
+    (opposition gap near 0); the index closes onto it by its abduction alone (grasp ->
+    squeeze changes index_abd, not its flexion), the pregrasp opening it the other way; and
+    the notes say how it was planned. Control: the file as ported (the built-in posture's
+    card pose, the thumb re-solved) does not have the index's side flat on the card."""
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.thumb import side_site
+    from dexgrasp.library.posture import hand_pose_matrix
+    opposed = kinematics_from_config({"hand": {"spec": str(OPPOSED_SPEC)}})
+    data = yaml.safe_load(LATERAL.read_text())
+    new, fit = synthesize_pad_grasp(data, opposed, n_starts=2,
+                                    sides={"index": ("index_middle", "radial")})
+    assert fit.digits == ("thumb", "index")
+    assert fit.distance_mm == pytest.approx((1.0, 1.0), abs=0.3), fit
+    assert max(fit.normal_deg) < 10.0, fit
+    assert fit.opposition_gap < 0.2
+    kfs = new["keyframes"]
+    eff = effective_actuators(kfs)
+    gi, si = last_stage(kfs, "grasp"), last_stage(kfs, "squeeze")
+    _, n = side_site(opposed.spec, "index_middle", "radial")
+
+    def flatness(d):   # |cos| of the index side's normal and the card's 1 mm axis (its z)
+        e = effective_actuators(d["keyframes"])[last_stage(d["keyframes"], "grasp")]
+        P = opposed.forward_actuators(np.radians([e[a] for a in ACTUATOR_NAMES]))
+        R_op = hand_pose_matrix(d["hand_pose"])[:3, :3]     # palm axes in the object frame
+        return abs((R_op.T @ np.array([0.0, 0.0, 1.0])) @ (P["index_middle"][:3, :3] @ n))
+    # planned: within 8 deg; as ported: 13 deg, a tilt out of the palm's plane that the
+    # index's abduction cannot follow, so the planner turns the card
+    assert flatness(new) > np.cos(np.radians(8.0))
+    assert flatness(data) < np.cos(np.radians(10.0))
+    for a in ("index_mcp", "index_pip"):
+        assert eff[si][a] == eff[gi][a]
+    d_sq = eff[si]["index_abd"] - eff[gi]["index_abd"]
+    d_pre = eff[0]["index_abd"] - eff[gi]["index_abd"]
+    assert d_sq != 0 and d_pre * d_sq <= 0
+    assert "--side index_middle:radial" in new["notes"]
+
+
+def test_cli_side_option_errors_are_one_line_usage_errors(tmp_path, capsys):
+    """A --side without its face, a link that is not a phalanx, an unknown face, or a digit
+    no contact group lists: exit 2 with a one-line message naming it, the file untouched."""
+    from dexgrasp.cli import main
+    f = tmp_path / "16_lateral.yaml"
+    f.write_text(LATERAL.read_text())
+    before = f.read_text()
+    for bad, msg in [("index_middle", "LINK:FACE"), ("index_knuckle:radial", "not a phalanx"),
+                     ("index_middle:top", "face must be one of"),
+                     ("middle_middle:radial", "no expected-contact group")]:
+        code = main(["plan", "pad", "--spec", str(OPPOSED_SPEC), "--side", bad, "--write",
+                     str(f)])
+        err = capsys.readouterr().err
+        assert code == 2, (bad, err)
+        assert msg in err and "Traceback" not in err, (bad, err)
+        assert f.read_text() == before

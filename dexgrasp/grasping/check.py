@@ -433,6 +433,8 @@ def _record_approach(res, r, tr, t_end) -> None:
     pregrasp stage; a guarded stop's touchdown left out, :data:`GUARD_IMPACT_S`).
     ``link_force_n`` sums contacts with other bodies: here the object only."""
     t = np.asarray(tr.channels.get("t", []))
+    if not len(t):   # the rollout failed before its first record (tr.reason says why)
+        return
     F = np.asarray(tr.channels.get("link_force_n", [])).reshape(len(t), -1)
     w = t <= t_end + 1e-9
     ts = r.wrist_stopped_t

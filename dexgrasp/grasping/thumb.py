@@ -67,6 +67,15 @@ _ALLOW_M = 0.5e-3        # penetration let through (PyBullet margins; the valida
 #: spare keep a contact that shifts a little on the dome in it
 TIP_PLAN_ELEVATION_DEG = 45.0
 _N_STARTS = 6
+#: [m] a side grasp's clearance for every hand link that is not one of its contacts, from
+#: the object and between the moved digits: PyBullet's digits are multibody links with a 1 mm
+#: collision margin each, so two digits 2 mm apart by python-fcl already touch there
+#: (grasp_library/README.md, "Margins, and what PyBullet adds"); a card held flat against the
+#: index's side lies within a millimetre of every index phalanx, and a pad grasp's allowance
+#: (penetration up to 0.5 mm) let the planned lateral pinch press the card with its proximal
+#: phalanx (202 N) and the index into the curled middle finger before it closed
+SIDE_CLEAR_M = 2.0e-3
+_SIDE_PEN_W = 10 * _PEN_W
 _N_REPAIR = 3
 
 
@@ -374,18 +383,20 @@ def _setup(data, kin, hc, seed):
 
 def _write_stages(out: dict, grasp: dict, flex, gi: int, si: int, open_deg: float,
                   squeeze_deg: float, lim: dict, extra: dict | None = None,
-                  closing: dict | None = None) -> None:
+                  closing: dict | None = None, opening: dict | None = None) -> None:
     """Write the solved grasp actuators ``grasp`` [deg] into every keyframe of ``out``: the
     ``flex`` ones opened by ``open_deg`` before the grasp keyframe ``gi`` and closed by
     ``squeeze_deg`` from the squeeze keyframe ``si`` on (each within ``lim``; ``closing``:
-    per actuator, the share of those angles it moves, 1 when not named); ``extra`` [deg] as
+    per actuator, the share of those angles it moves, 1 when not named; ``opening``: the
+    same for the pregrasp opening alone, ``closing`` when not given); ``extra`` [deg] as
     it is into every keyframe."""
     closing = closing or {}
+    opening = closing if opening is None else opening
     for i, kf in enumerate(out["keyframes"]):
         vals = {}
         for n, v in grasp.items():
             if n in flex and i < gi:
-                v = v - open_deg * closing.get(n, 1.0)
+                v = v - open_deg * opening.get(n, 1.0)
             elif n in flex and i >= si:
                 v = v + squeeze_deg * closing.get(n, 1.0)
             vals[n] = round(float(np.clip(v, *lim[n])), 2)
@@ -429,9 +440,172 @@ def _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po) -> dict:
     return out
 
 
+#: the faces a ``sides`` contact may name, as the outward normal in the link frame (phalanges:
+#: +x palmar, +y radial for the four fingers; for the thumb's links +x is the pad side and
+#: radial/ulnar name the link's +-y)
+SIDE_FACES = {"palmar": (1.0, 0.0, 0.0), "dorsal": (-1.0, 0.0, 0.0),
+              "radial": (0.0, 1.0, 0.0), "ulnar": (0.0, -1.0, 0.0)}
+
+
+def side_site(spec, link: str, face: str) -> tuple[np.ndarray, np.ndarray]:
+    """The contact point (3,) [m] and outward normal (3,) of the middle of ``face`` (a key of
+    :data:`SIDE_FACES`) of phalanx ``link``, in that link's frame: on the flat of the face
+    (a rounded box, ``hand.geometry``), halfway along the segment (the straight part of a
+    distal phalanx: between its rounded base edge and its dome's centre). Raises ValueError
+    for a link without a phalanx or an unknown face."""
+    from dexgrasp.hand.names import digit_links
+    digit = link.split("_")[0]
+    chain = digit_links(digit) if digit in _DIGIT_ACTS else ()
+    if link not in chain[1:]:
+        raise ValueError(f"side contact '{link}': not a phalanx (one of "
+                         f"{', '.join(ln for d in _DIGIT_ACTS for ln in digit_links(d)[1:])})")
+    if face not in SIDE_FACES:
+        raise ValueError(f"side contact '{link}:{face}': face must be one of "
+                         f"{', '.join(SIDE_FACES)}")
+    from dexgrasp.hand.geometry import PHALANX_EDGE_RADIUS
+    k = chain.index(link) - 1
+    d = spec.digit(digit)
+    if k == 2:   # the distal phalanx is flat from its rounded base edge to its dome's centre
+        r = min(PHALANX_EDGE_RADIUS, d.thickness / 2, d.width / 2)
+        z = 0.5 * (r + d.lengths[2] - min(d.thickness, d.width) / 2)
+    else:
+        z = 0.5 * d.lengths[k]
+    n = np.array(SIDE_FACES[face])
+    half = np.array([d.thickness / 2, d.width / 2, 0.0])
+    return n * half + np.array([0.0, 0.0, z]), n
+
+
+def _contact_frames(P, d, site, sides):
+    """Batched contact point (n, 3) [m] and outward normal (n, 3) of digit ``d`` in the palm
+    frame: the middle of its side face (``site``) or its pad (``{d}_tip``: origin, +x)."""
+    if d in site:
+        pt, nrm = site[d]
+        T = P[sides[d][0]]
+        return (np.einsum("nij,j->ni", T[:, :3, :3], pt) + T[:, :3, 3],
+                np.einsum("nij,j->ni", T[:, :3, :3], nrm))
+    T = P[f"{d}_tip"]
+    return T[:, :3, 3], T[:, :3, 0]
+
+
+def _side_starts(kin, obj, digits, site, sides, base, idx, lo, span, standoff_mm, rng,
+                 n_samples: int = 1500, k: int = 4) -> list:
+    """Seeded starts for a grasp with side contacts (``site``): ``n_samples`` random
+    configurations of the thumb and, independently, of each contact finger (the rest of the
+    hand at ``base``); every thumb sample is paired with every sample of each finger, and a
+    pair scores by how far its two contact frames are from facing each other across the
+    object: the distance between the points and the depth of the thumb's point in front of
+    the finger's face against the gap (the object's least extent for a thin object, else its
+    middle one, plus twice the standoff; per 2 mm), and ``1 - cos`` of the normals' opposition
+    (x3), as the pad residual weighs them. The ``k`` best thumb samples (summed over the
+    fingers, each at its best sample for that thumb) become starts, the object's origin
+    halfway between the contact points. Collisions are left to the solve that follows.
+    Returns ``(starts, n_face)``: ``n_face`` the best start's side-face normal (palm frame;
+    the first side finger's, else the thumb's reversed) for :func:`_align_thin_axis`."""
+    from dexgrasp.objects.catalog import load_catalog
+    ext = sorted(load_catalog()[obj].extents_m)
+    gap = (ext[0] if ext[0] < 0.5 * ext[1] else ext[1]) + 2e-3 * standoff_mm
+    fingers = [d for d in digits if d != "thumb"]
+
+    def sample(d):
+        cols = [ACTUATOR_NAMES.index(n) for n in _DIGIT_ACTS[d]]
+        A = np.repeat(base[None, :], n_samples, axis=0)
+        lo_d, hi_d = kin.actuator_limits.lo[cols], kin.actuator_limits.hi[cols]
+        A[:, cols] = lo_d + (hi_d - lo_d) * rng.random((n_samples, len(cols)))
+        P = kin.forward(kin.actuators_to_joints(A, check=False))
+        return A[:, cols], cols, _contact_frames(P, d, site, sides)
+
+    a_t, c_t, (p_t, n_t) = sample("thumb")
+    total = np.zeros(n_samples)
+    pick = {}
+    for f in fingers:
+        a_f, c_f, (p_f, n_f) = sample(f)
+        d = p_t[None, :, :] - p_f[:, None, :]                   # (finger, thumb, 3)
+        dist = np.linalg.norm(d, axis=-1)
+        depth = np.einsum("ijk,ik->ij", d, n_f)
+        opp = -(n_f @ n_t.T)
+        cost = (np.abs(dist - gap) + np.abs(depth - gap)) / 2e-3 + 3.0 * (1.0 - opp)
+        best = np.argmin(cost, axis=0)                          # per thumb sample
+        total += cost[best, np.arange(n_samples)]
+        pick[f] = (a_f, c_f, p_f, n_f, best)
+    out, n_face = [], None
+    for j in np.argsort(total)[:k]:
+        A = base.copy()
+        A[c_t] = a_t[j]
+        pts = [p_t[j]]
+        for f, (a_f, c_f, p_f, n_f, best) in pick.items():
+            A[c_f] = a_f[best[j]]
+            pts.append(p_f[best[j]])
+            if n_face is None and (f in site or "thumb" not in site):
+                n_face = n_f[best[j]]
+        if n_face is None:
+            n_face = -n_t[j]
+        mid = np.mean(pts, axis=0)
+        out.append((np.concatenate([np.clip((A[idx] - lo) / span, 0, 1), mid / _POS_SCALE_M]),
+                    "posture", None))
+    return out, n_face
+
+
+def _align_thin_axis(obj: str, R_po: np.ndarray, n_face) -> np.ndarray:
+    """``R_po`` (the object's axes in the palm frame) turned by the least rotation that lays
+    a thin object's thin axis (its least extent, under half its middle one: a card, a plate)
+    along ``n_face`` (the side face's normal of the best sampled start, palm frame), so the
+    face can lie flat on it; other objects, and ``n_face`` None, leave it as it is (the same
+    array, which tells the caller nothing turned)."""
+    from scipy.spatial.transform import Rotation
+
+    from dexgrasp.objects.catalog import load_catalog
+    ext = np.asarray(load_catalog()[obj].extents_m)
+    order = np.argsort(ext)
+    if n_face is None or ext[order[0]] >= 0.5 * ext[order[1]]:
+        return R_po
+    a = R_po[:, order[0]]
+    n = np.asarray(n_face, float) / np.linalg.norm(n_face)
+    n = n if a @ n >= 0 else -n              # either side of a card faces the digit
+    rot, _ = Rotation.align_vectors([n], [a])
+    return rot.as_matrix() @ R_po
+
+
+def _side_closing(kin, A, site, sides, pad_thumb: bool = True) -> dict:
+    """Per side-contact digit, the actuators that press its face onto the object and the
+    share of the squeeze (and of the pregrasp opening, reversed) each moves: a radial or ulnar
+    face closes with the digit's abduction, a palmar or dorsal one with its flexion; the sign
+    and share of each from the finite-difference derivative of the face's middle along its
+    outward normal (the largest share +-1). So a lateral pinch's index is pre-shaped curled
+    and swings onto the card by its abduction servo, which then squeezes it against the
+    thumb; flexing it, as for a pad, would slide its side along the card. The thumb of a
+    side grasp (``pad_thumb``: it touches with its pad) closes the same way with all four of
+    its actuators, abduction too, straight into the object: its pregrasp opens it straight
+    away from the card (its flexion alone, already open at a lateral pinch's grasp, leaves
+    its proximal phalanx within a millimetre of the card on the approach)."""
+    out = {}
+    every = dict(sides)
+    if sides and "thumb" not in sides and pad_thumb:   # the thumb's pad presses the other side
+        every["thumb"] = ("thumb_tip", "pad")
+    for d, (ln, face) in every.items():
+        pt, nrm = site[d] if d in site else (np.zeros(3), np.array([1.0, 0.0, 0.0]))
+        names = (THUMB_ACTS if face == "pad" else
+                 (f"{d}_abd",) if face in ("radial", "ulnar") else _FLEXION[d])
+        cols = [ACTUATOR_NAMES.index(n) for n in names]
+
+        def point(Av, ln=ln, pt=pt, nrm=nrm):
+            T = kin.forward(kin.actuators_to_joints(Av, check=False))[ln]
+            return T[:3, :3] @ pt + T[:3, 3], T[:3, :3] @ nrm
+
+        p0, n0 = point(A)
+        g = np.zeros(len(cols))
+        for k, i in enumerate(cols):
+            Ah = A.copy()
+            Ah[i] += 1e-4
+            g[k] = (point(Ah)[0] - p0) @ n0 / 1e-4
+        if np.max(np.abs(g)) > 0:
+            out.update({n: round(float(v), 3) for n, v in
+                        zip(names, g / np.max(np.abs(g)), strict=True)})
+    return out
+
+
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                          open_deg: float = 25.0, squeeze_deg: float = 12.0, seed: int = 0,
-                         n_starts: int = 12, extra_digits=()):
+                         n_starts: int = 12, extra_digits=(), sides=None):
     """``data`` with a new pad grasp: the contact digits' actuators and the object's position
     in the palm frame solved together (its orientation relative to the palm kept), so that
     every contact digit's pad (``{digit}_tip``: origin on the pad, +x its normal) lies
@@ -447,13 +621,18 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     opened or curled are written so in every keyframe. ``extra_digits``: fingers planned
     onto the object too although no expected-contact group lists them (a supporting digit the
     taxonomy's virtual fingers leave out, like the index on a writing tripod's pen); the
-    expected contacts, and so the validation, stay as they are. Returns ``(new data,
-    PadFit)``."""
+    expected contacts, and so the validation, stay as they are. ``sides``: ``{digit: (link,
+    face)}``, digits that touch the object with the side of a phalanx instead of their pad
+    (:func:`side_site`: the middle of that face ``standoff_mm`` off the surface, its outward
+    normal facing it), as the index's radial side in a lateral pinch or the middle finger's
+    in a tripod variation. Returns ``(new data, PadFit)``."""
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
     from dexgrasp.grasping.plan import effective_actuators
     from dexgrasp.kinematics.chain import transform
+    from dexgrasp.library.posture import hand_pose_mapping
+    from dexgrasp.objects.catalog import load_catalog
     hc, lim, rng, eff, gi, si, T_op = _setup(data, kin, hc, seed)
     unknown = set(extra_digits) - (set(_DIGIT_ACTS) - {"thumb"})
     if unknown:
@@ -464,13 +643,22 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     if "thumb" not in digits or len(digits) < 2:
         raise ValueError("a pad grasp needs the thumb and at least one finger in "
                          "expected_contacts")
+    sides = dict(sides or {})
+    for d, (ln, _face) in sides.items():
+        if ln.split("_")[0] != d:
+            raise ValueError(f"side contact '{ln}' is not a link of the {d}")
+    site = {d: side_site(kin.spec, ln, face) for d, (ln, face) in sides.items()}
+    missing = set(site) - set(digits)
+    if missing:
+        raise ValueError(f"side contact on {', '.join(sorted(missing))}: no expected-contact "
+                         "group lists that digit (or name it with --with-digit)")
     names = [a for d in digits for a in _DIGIT_ACTS[d]]
     idx = np.array([ACTUATOR_NAMES.index(a) for a in names])
     lo, hi = kin.actuator_limits.lo[idx], kin.actuator_limits.hi[idx]
     span = hi - lo
     hp = data["hand_pose"]
     T_po0 = np.linalg.inv(T_op)
-    R_po = T_po0[:3, :3]
+    R_po = R_po0 = T_po0[:3, :3]
     meshes, objs = _parts(data["object"])
     probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
     faces = _face_planes(meshes)
@@ -515,6 +703,11 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                     out.append((dist - rt, None, R_po.T @ T[:3, 0], -1.0))
                 else:   # the contact's direction in the link frame: +z is up the dome
                     out.append((dist - rt, u, u, float((T[:3, :3].T @ (R_po @ u))[2])))
+            elif d in site:   # the middle of a phalanx's side face
+                pt, nrm = site[d]
+                T = P[sides[d][0]]
+                out.append((*_surface_distance(R_po.T @ (T[:3, :3] @ pt + T[:3, 3] - t), objs,
+                                               faces, probe), R_po.T @ (T[:3, :3] @ nrm), None))
             else:
                 T = P[f"{d}_tip"]
                 out.append((*_surface_distance(R_po.T @ (T[:3, 3] - t), objs, faces, probe),
@@ -545,9 +738,20 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
             r.append(w_opp * gap_of(tm))
         return np.array(r)
 
+    # a side grasp: the links that are not its contacts keep the physics' margins (below)
+    touching = {ln for ln, _ in sides.values()} | {
+        f"{d}_distal" for d in digits if d not in sides}
+
     def penetration(P, t):
         T_ob = np.eye(4)
         T_ob[:3, :3], T_ob[:3, 3] = R_po.T, -R_po.T @ t      # palm frame -> object frame
+        if sides:
+            pen = sum(max(0.0, (_ALLOW_M if ln in touching else -SIDE_CLEAR_M)
+                          - _link_distance(hc, ln, T_ob @ P[ln], objs) - _ALLOW_M)
+                      for ln in links)
+            pen += sum(max(0.0, SIDE_CLEAR_M - c.distance) for c in hc.pair_distances(
+                {n: P[n] for n in hc.links}, pairs=pairs, cutoff=SIDE_CLEAR_M))
+            return pen
         pen = sum(max(0.0, -_link_distance(hc, ln, T_ob @ P[ln], objs) - _ALLOW_M)
                   for ln in links)
         pen += sum(max(0.0, c.depth - _ALLOW_M) for c in
@@ -569,6 +773,11 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         for _ in range(n_starts)]]
     starts = _pinch_starts(kin, data["object"], digits, base, idx, lo, span, standoff_mm,
                            seed) + starts
+    if site:   # the pad pinches do not start a side contact near its basin: sampled starts
+        side0, n_face = _side_starts(kin, data["object"], digits, site, sides, base, idx, lo,
+                                     span, standoff_mm, rng)
+        R_po = _align_thin_axis(data["object"], R_po, n_face)
+        starts = side0 + starts
     bounds = (np.concatenate([np.zeros(len(idx)), np.full(3, -10.0)]),
               np.concatenate([np.ones(len(idx)), np.full(3, 10.0)]))
 
@@ -607,12 +816,13 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                     keep.append(f)
                     x = add_finger(x, f, tuple(keep))
         cands.append(judge(x))
-    def resolve(c, w_opp=0.0):
+    def resolve(c, w_opp=0.0, w_pen=_PEN_W):
         """Candidate ``c`` (a :func:`judge` tuple) solved again from where it is, with the
-        penetration penalty (and the opposition gap at ``w_opp``) in the residual."""
+        penetration penalty at ``w_pen`` (and the opposition gap at ``w_opp``) in the
+        residual."""
         pose_others(c[5])
         cands.append(judge(least_squares(residual, c[2], bounds=bounds, diff_step=1e-4,
-                                         max_nfev=200, args=(_PEN_W, None, w_opp)).x))
+                                         max_nfev=200, args=(w_pen, None, w_opp)).x))
 
     for c in sorted(cands, key=lambda c: c[0])[:2 * _N_REPAIR]:
         if c[1] > 0:   # colliding: push it out
@@ -621,6 +831,12 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     for c in sorted((c for c in cands if c[1] <= 0 and c[6] > _GAP_OK),
                     key=lambda c: c[0])[:_N_OPPOSE]:
         resolve(c, _OPPOSE_W)
+    if sides and not any(c[1] <= 0 for c in cands):
+        # a side grasp's margins (SIDE_CLEAR_M) compete with its contacts at the pad
+        # penalty's weight, which leaves every solution a fraction of a millimetre short:
+        # the nearest ones are solved again with the margins weighing ten times as much
+        for c in sorted((c for c in cands if c[0] < 1.0), key=lambda c: c[1])[:_N_REPAIR]:
+            resolve(c, w_pen=_SIDE_PEN_W)
     free = [c for c in cands if c[1] <= 0]
     cost, pen, x, ds, ns, others, gap = (min(free, key=lambda c: c[0]) if free else
                                          min(cands, key=lambda c: (c[1], c[0])))
@@ -638,15 +854,21 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     T_po = np.eye(4)
     T_po[:3, :3], T_po[:3, 3] = R_po, t
     T_new = np.linalg.inv(T_po)
-    flex = {a for d in digits for a in _FLEXION[d]}
-    closing = _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po)
+    side_close = _side_closing(kin, A, site, sides, pad_thumb="thumb" not in tip_digits)
+    flex = {a for d in digits for a in _FLEXION[d] if d not in site and not (
+        d == "thumb" and sides)} | set(side_close)
+    closing = {**_tip_closing(kin, A, tip_digits, dome, tm, digits, R_po), **side_close}
 
-    def build(open_by, offset_mm):
+    def build(open_by, offset_mm, side_scale=1.0):
         out = copy.deepcopy(data)
-        out["hand_pose"] = {"position_mm": [round(float(v) * 1e3, 2) for v in T_new[:3, 3]],
-                            "rpy_deg": list(hp.get("rpy_deg", [0.0, 0.0, 0.0]))}
+        out["hand_pose"] = ({"position_mm": [round(float(v) * 1e3, 2) for v in T_new[:3, 3]],
+                             "rpy_deg": list(hp.get("rpy_deg", [0.0, 0.0, 0.0]))}
+                            if R_po is R_po0 else hand_pose_mapping(T_new))
         out.setdefault("approach", {})["offset_mm"] = [float(v) for v in offset_mm]
-        _write_stages(out, grasp, flex, gi, si, open_by, squeeze_deg, lim, rest, closing)
+        opening = {n: v * (side_scale if n.endswith("_abd") and n != "thumb_abd" else 1.0)
+                   for n, v in closing.items()}
+        _write_stages(out, grasp, flex, gi, si, open_by, squeeze_deg, lim, rest, closing,
+                      opening)
         return out
 
     def sweep_clearance(d) -> float:
@@ -666,36 +888,66 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
             P = kin.forward(kin.actuators_to_joints(a_pre + s_ * (a_g - a_pre), check=False))
             worst = min(worst, min(_link_distance(hc, ln, T_new @ P[ln], objs)
                                    for ln in hc.links))
+            if sides:   # and the opening does not run the moved digits into the others
+                worst = min(worst, self_gap(P) - self_need + clear_ok)
         return worst
+
+    def self_gap(P) -> float:
+        return min((c.distance for c in hc.pair_distances(
+            {n: P[n] for n in hc.links}, pairs=pairs, cutoff=SIDE_CLEAR_M)), default=np.inf)
+
+    # what the grasp itself keeps between the moved digits and the others, at most the
+    # physics' margin (two neighbouring fingers' proximal phalanges at their bases are
+    # ~2 mm apart whatever the grasp): the pregrasp and the closing must keep as much
+    self_need = (min(SIDE_CLEAR_M, self_gap(kin.forward(kin.actuators_to_joints(
+        A, check=False)))) - 1e-4) if sides else 0.0
 
     offsets = [list(data.get("approach", {}).get("offset_mm", [-40.0, 0.0, 0.0])),
                [0.0, 0.0, -40.0], [-30.0, 0.0, -30.0], [-40.0, 0.0, 20.0]]
+    clear_ok = 0.5e-3
+    if sides:   # a side grasp slides in along the object's broad faces, its margin kept
+        ext = np.asarray(load_catalog()[data["object"]].extents_m)
+        for k in np.argsort(ext)[1:]:
+            for sgn in (1.0, -1.0):
+                offsets.append([round(float(v), 1) for v in sgn * 40.0 * R_po[:, k]])
+        clear_ok = 0.8 * SIDE_CLEAR_M
     best_d, best_c, best_how = None, -np.inf, None
+    # a side digit's abduction opening can run it into its neighbour: tried smaller too
+    scales = (1.0, 0.6, 0.3, 0.0) if any(n.endswith("_abd") for n in side_close) else (1.0,)
     for open_by in (open_deg, 1.8 * open_deg, 2.6 * open_deg):
-        for off in offsets:
-            d = build(open_by, off)
-            c = sweep_clearance(d)
-            if c > best_c:
-                best_d, best_c, best_how = d, c, (open_by, off)
-            if c > 0.5e-3:
+        for sc in scales:
+            for off in offsets:
+                d = build(open_by, off, sc)
+                c = sweep_clearance(d)
+                if c > best_c:
+                    best_d, best_c, best_how = d, c, (open_by, off, sc)
+                if c > clear_ok:
+                    break
+            if best_c > clear_ok:
                 break
-        if best_c > 0.5e-3:
+        if best_c > clear_ok:
             break
     fit = PadFit(digits, tuple(ds), tuple(ns), round(pen * 1e3, 2), round(gap, 3))
     feix = data.get("feix", {})
     tips_how = ("; fingertip domes on the object, the contact up the dome by " + ", ".join(
         f"{d} {v} deg" for d, v in el.items()) if el else "")
+    sides_how = ("; " + ", ".join(f"the {d} touches with the {fc} side of its {ln}"
+                                  for d, (ln, fc) in sides.items()) +
+                 " (for it 'pad' below means that face's middle)" if sides else "")
     best_d["notes"] = (
-        f"Feix #{feix.get('id')} {feix.get('name')}: {'fingertip' if el else 'pad'} grasp "
+        f"Feix #{feix.get('id')} {feix.get('name')}: "
+        f"{'fingertip' if el else 'side' if sides else 'pad'} grasp "
         f"planned by `dexgrasp plan pad` (seed {seed}"
-        f"{''.join(f', --with-digit {d}' for d in digits if d in extra_digits)}; kinematic, "
-        f"python-fcl{tips_how}): pads "
+        f"{''.join(f', --with-digit {d}' for d in digits if d in extra_digits)}"
+        f"{''.join(f', --side {ln}:{fc}' for ln, fc in sides.values())}; kinematic, "
+        f"python-fcl{tips_how}{sides_how}): pads "
         f"{dict(zip(digits, ds, strict=True))} mm "
         f"from the object's surface (target {standoff_mm:g}), pad normals "
         f"{dict(zip(digits, ns, strict=True))} deg off the direction to it, worst penetration "
         f"{fit.penetration_mm:g} mm, opposition gap {fit.opposition_gap:g}"
         f"{'' if others == 'posture' else f', the other fingers {others}'}; pregrasp opened "
-        f"{best_how[0]:g} deg, approach offset "
+        f"{best_how[0]:g} deg{'' if best_how[2] == 1 else f' (side abduction x{best_how[2]:g})'}"
+        f", approach offset "
         f"{best_how[1]} mm (least sweep clearance {best_c * 1e3:.1f} mm), squeeze "
         f"{squeeze_deg:g} deg past the grasp.")
     return best_d, fit

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 30, thumb_cmc: 90, index_abd: 25, index_mcp: 10, middle_abd: 8, middle_mcp: 10, ring_abd: 8, ring_mcp: 10, little_abd: 25, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 81.04, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 87.35, middle_mcp: 120.0, middle_pip: 51.18, ring_mcp: 97.59, ring_pip: 43.31, little_mcp: 87.98, little_pip: 44.28}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 69.04, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 63.18, ring_mcp: 109.59, ring_pip: 55.31, little_mcp: 99.98, little_pip: 56.28}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 81.85, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 115.29, index_pip: 83.01, middle_mcp: 116.68, middle_pip: 49.37, ring_mcp: 98.3, ring_pip: 51.09, little_mcp: 81.12, little_pip: 45.14}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 71.85, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 59.37, ring_mcp: 108.3, ring_pip: 61.09, little_mcp: 91.12, little_pip: 55.14}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -20,4 +20,9 @@ notes: >-
   Feix #11 Power Sphere adapted from 11_power_sphere.yaml (prim_sphere_70) to orange by
   `dexgrasp plan adapt`: palm moved -1.7 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 1.28, 'index': 1.16, 'middle': 1.12, 'ring': 1.08, 'little': 1.08} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 0, 4 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, ring closed +8 deg further, squeeze 10 deg
+  past where thumb_cmc, index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip,
+  little_mcp, little_pip stalled; full-protocol result PASS; 2 of 2 repeats with the palm
+  shifted by N(0, 0.5 mm) per axis pass.
