@@ -625,7 +625,11 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     face)}``, digits that touch the object with the side of a phalanx instead of their pad
     (:func:`side_site`: the middle of that face ``standoff_mm`` off the surface, its outward
     normal facing it), as the index's radial side in a lateral pinch or the middle finger's
-    in a tripod variation. Returns ``(new data, PadFit)``."""
+    in a tripod variation; such a grasp also starts from sampled thumb-finger pairs
+    (:func:`_side_starts`), turns a thin object onto the face (:func:`_align_thin_axis`, the
+    one exception to the kept orientation), keeps :data:`SIDE_CLEAR_M` for the links that
+    are not contacts and closes each side by :func:`_side_closing`. Returns ``(new data,
+    PadFit)``."""
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
