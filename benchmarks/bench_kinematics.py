@@ -3,7 +3,9 @@
 Run: ``python benchmarks/bench_kinematics.py [--n 1000000] [--baseline-n 300] [--json]``.
 Both measurements are taken in the same run, on one core (BLAS threads pinned to 1), and the
 speed is reported as a ratio to the baseline. Targets (issue 2): >= 1,000,000 configurations/s,
->= 1000x the root-finding baseline, round-trip error <= 1e-9 rad.
+>= 1000x the root-finding baseline, round-trip error <= 1e-9 rad. The absolute rate depends on
+the host (this 2-core VM gives 0.67-0.92 M/s run to run), so the run also times the map's
+transcendental calls alone (``libm_floor``) and reports the share of its time they take.
 
 The planners (``plan pad``, ``hand opposition``, ``hand kapandji``) evaluate one configuration
 at a time inside least squares, so the run also times one-configuration forward kinematics
@@ -120,6 +122,26 @@ def loop_forward(chain, q) -> dict:
     return poses
 
 
+def libm_floor(n: int, seed: int) -> float:
+    """Seconds for the transcendental calls alone that ``actuators_to_joints`` makes for ``n``
+    configurations (17 ``arctan2`` and 13 angles' ``sin`` and ``cos`` each: 4 + 1 planar
+    abduction, 4 spherical, 8 crossed; 13 cranks), in the same 4096-row blocks, on random
+    angles: the floor no closed form of these linkages can go under on this machine's numpy.
+    Measured in the same run, so the ratio to it does not move with the host's speed."""
+    from dexgrasp.kinematics.hand import _CHUNK
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(-1.0, 1.0, (_CHUNK, 17))
+    y = rng.uniform(-1.0, 1.0, (_CHUNK, 17))
+    t = rng.uniform(-1.0, 1.0, (_CHUNK, 13))
+
+    def run():
+        for _ in range(0, n, _CHUNK):
+            np.arctan2(x, y)
+            np.sin(t)
+            np.cos(t)
+    return best_time(run, 3)
+
+
 def single_config(kin, seed: int, n: int = 300) -> dict:
     """Per-call time [us] of one-configuration FK, vectorised and joint by joint."""
     A = kin.sample_actuators(n, seed=seed)
@@ -155,7 +177,10 @@ def main(argv=None) -> dict:
     q = kin.actuators_to_joints(a)
     rt = float(np.max(np.abs(kin.joints_to_actuators(q) - a)))
     one = single_config(kin, args.seed)
+    t_floor = libm_floor(args.n, args.seed)
     res = {
+        "libm_floor_configs_per_s": args.n / t_floor,
+        "share_of_time_in_libm": t_floor / t_closed,
         "single_config": one,
         "configs_per_s_closed_form": rate,
         "configs_per_s_scipy_root": rate_root,
@@ -172,6 +197,8 @@ def main(argv=None) -> dict:
         print(f"same map, scipy.optimize.root    : {rate_root:14,.1f} configs/s  "
               f"(n = {args.baseline_n})")
         print(f"speed ratio                      : {rate / rate_root:14,.0f} x")
+        print(f"its arctan2/sin/cos calls alone  : {args.n / t_floor:14,.0f} configs/s  "
+              f"({100 * t_floor / t_closed:.0f} % of its time)")
         print(f"FK/IK round-trip max error       : {rt:14.3e} rad")
         print(f"closed form vs root, max diff    : {agree:14.3e} rad")
         print(f"one-configuration FK             : {one['fk_us']:10.1f} us, joint loop "
