@@ -355,3 +355,8 @@ def test_cli_side_option_errors_are_one_line_usage_errors(tmp_path, capsys):
         assert code == 2, (bad, err)
         assert msg in err and "Traceback" not in err, (bad, err)
         assert f.read_text() == before
+    tip = tmp_path / "24_tip_pinch.yaml"        # its index contact is a fingertip (region: tip)
+    tip.write_text((LATERAL.parent / "24_tip_pinch.yaml").read_text())
+    assert main(["plan", "pad", "--spec", str(OPPOSED_SPEC), "--side", "index_distal:radial",
+                 str(tip)]) == 2
+    assert "region: tip" in capsys.readouterr().err

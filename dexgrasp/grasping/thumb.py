@@ -682,6 +682,10 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                                            for g in data["expected_contacts"])]
     from dexgrasp.hand.geometry import tip_dome
     dome = {d: tip_dome(kin.spec, d) for d in tip_digits}
+    both = set(tip_digits) & set(site)
+    if both:
+        raise ValueError(f"side contact on {', '.join(sorted(both))}: its expected-contact "
+                         "group says region: tip (a fingertip contact, not a side)")
     sin_tip = np.sin(np.radians(TIP_PLAN_ELEVATION_DEG))
 
     def unpack(x):
