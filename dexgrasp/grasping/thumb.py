@@ -405,6 +405,30 @@ def _write_stages(out: dict, grasp: dict, flex, gi: int, si: int, open_deg: floa
                                   if k not in vals}, **vals}
 
 
+def _point_jacobian(kin, A, link: str, p_link, cols):
+    """A point fixed in ``link`` (``p_link`` [m], link frame) at actuator angles ``A`` [rad]:
+    its palm-frame position, the forward-difference Jacobian (3, len(cols)) [m/rad] of that
+    position in the actuators ``cols`` (step 1e-4 rad) and the link's rotation at ``A``."""
+    def at(Av):
+        T = kin.forward(kin.actuators_to_joints(Av, check=False))[link]
+        return T[:3, :3] @ p_link + T[:3, 3], T[:3, :3]
+    p0, R = at(A)
+    J = np.zeros((3, len(cols)))
+    for k, i in enumerate(cols):
+        Ah = A.copy()
+        Ah[i] += 1e-4
+        J[:, k] = (at(Ah)[0] - p0) / 1e-4
+    return p0, J, R
+
+
+def _shares(names, v) -> dict:
+    """``{actuator: share}`` of a closing direction ``v`` over ``names``, the largest +-1
+    (3 decimals); empty for a zero direction."""
+    m = np.max(np.abs(v))
+    return {} if m <= 0 else {n: round(float(x), 3) for n, x in
+                              zip(names, v / m, strict=True)}
+
+
 def _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po) -> dict:
     """Per flexion actuator of each fingertip digit, the share of the squeeze (and of the
     pregrasp opening, reversed) it moves so that the digit's tip dome moves as straight into
@@ -423,20 +447,9 @@ def _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po) -> dict:
             continue
         c, _ = dome[d]
         names = _FLEXION[d]
-        cols = [ACTUATOR_NAMES.index(n) for n in names]
-
-        def centre(Av, d=d, c=c):
-            T = kin.forward(kin.actuators_to_joints(Av, check=False))[f"{d}_distal"]
-            return T[:3, :3] @ c + T[:3, 3]
-        c0, J = centre(A), np.zeros((3, len(cols)))
-        for k, i in enumerate(cols):
-            Ah = A.copy()
-            Ah[i] += 1e-4
-            J[:, k] = (centre(Ah) - c0) / 1e-4
-        da = np.linalg.pinv(J) @ (R_po @ u)
-        if np.max(np.abs(da)) > 0:
-            out.update({n: round(float(v), 3) for n, v in
-                        zip(names, da / np.max(np.abs(da)), strict=True)})
+        _, J, _ = _point_jacobian(kin, A, f"{d}_distal", c,
+                                  [ACTUATOR_NAMES.index(n) for n in names])
+        out.update(_shares(names, np.linalg.pinv(J) @ (R_po @ u)))
     return out
 
 
@@ -487,7 +500,14 @@ def _contact_frames(P, d, site, sides):
     return T[:, :3, 3], T[:, :3, 0]
 
 
-def _side_starts(kin, obj, digits, site, sides, base, idx, lo, span, standoff_mm, rng,
+def _thin_axis(ext) -> int | None:
+    """Index of a thin object's thin axis (its least extent, under half its middle one: a
+    card, a plate) in its extents ``ext`` (3,) [m], or None."""
+    order = np.argsort(ext)
+    return int(order[0]) if ext[order[0]] < 0.5 * ext[order[1]] else None
+
+
+def _side_starts(kin, ext, digits, site, sides, base, idx, lo, span, standoff_mm, rng,
                  n_samples: int = 1500, k: int = 4) -> list:
     """Seeded starts for a grasp with side contacts (``site``): ``n_samples`` random
     configurations of the thumb and, independently, of each contact finger (the rest of the
@@ -501,9 +521,8 @@ def _side_starts(kin, obj, digits, site, sides, base, idx, lo, span, standoff_mm
     halfway between the contact points. Collisions are left to the solve that follows.
     Returns ``(starts, n_face)``: ``n_face`` the best start's side-face normal (palm frame;
     the first side finger's, else the thumb's reversed) for :func:`_align_thin_axis`."""
-    from dexgrasp.objects.catalog import load_catalog
-    ext = sorted(load_catalog()[obj].extents_m)
-    gap = (ext[0] if ext[0] < 0.5 * ext[1] else ext[1]) + 2e-3 * standoff_mm
+    thin = _thin_axis(ext)
+    gap = (ext[thin] if thin is not None else np.sort(ext)[1]) + 2e-3 * standoff_mm
     fingers = [d for d in digits if d != "thumb"]
 
     def sample(d):
@@ -545,20 +564,17 @@ def _side_starts(kin, obj, digits, site, sides, base, idx, lo, span, standoff_mm
     return out, n_face
 
 
-def _align_thin_axis(obj: str, R_po: np.ndarray, n_face) -> np.ndarray:
+def _align_thin_axis(ext, R_po: np.ndarray, n_face) -> np.ndarray:
     """``R_po`` (the object's axes in the palm frame) turned by the least rotation that lays
-    a thin object's thin axis (its least extent, under half its middle one: a card, a plate)
-    along ``n_face`` (the side face's normal of the best sampled start, palm frame), so the
-    face can lie flat on it; other objects, and ``n_face`` None, leave it as it is (the same
+    a thin object's thin axis (:func:`_thin_axis` of its extents ``ext``) along ``n_face``
+    (the side face's normal of the best sampled start, palm frame), so the face can lie flat
+    on it; other objects, and ``n_face`` None, leave it as it is (the same
     array, which tells the caller nothing turned)."""
     from scipy.spatial.transform import Rotation
-
-    from dexgrasp.objects.catalog import load_catalog
-    ext = np.asarray(load_catalog()[obj].extents_m)
-    order = np.argsort(ext)
-    if n_face is None or ext[order[0]] >= 0.5 * ext[order[1]]:
+    thin = _thin_axis(ext)
+    if n_face is None or thin is None:
         return R_po
-    a = R_po[:, order[0]]
+    a = R_po[:, thin]
     n = np.asarray(n_face, float) / np.linalg.norm(n_face)
     n = n if a @ n >= 0 else -n              # either side of a card faces the digit
     rot, _ = Rotation.align_vectors([n], [a])
@@ -585,21 +601,8 @@ def _side_closing(kin, A, site, sides, pad_thumb: bool = True) -> dict:
         pt, nrm = site[d] if d in site else (np.zeros(3), np.array([1.0, 0.0, 0.0]))
         names = (THUMB_ACTS if face == "pad" else
                  (f"{d}_abd",) if face in ("radial", "ulnar") else _FLEXION[d])
-        cols = [ACTUATOR_NAMES.index(n) for n in names]
-
-        def point(Av, ln=ln, pt=pt, nrm=nrm):
-            T = kin.forward(kin.actuators_to_joints(Av, check=False))[ln]
-            return T[:3, :3] @ pt + T[:3, 3], T[:3, :3] @ nrm
-
-        p0, n0 = point(A)
-        g = np.zeros(len(cols))
-        for k, i in enumerate(cols):
-            Ah = A.copy()
-            Ah[i] += 1e-4
-            g[k] = (point(Ah)[0] - p0) @ n0 / 1e-4
-        if np.max(np.abs(g)) > 0:
-            out.update({n: round(float(v), 3) for n, v in
-                        zip(names, g / np.max(np.abs(g)), strict=True)})
+        _, J, R = _point_jacobian(kin, A, ln, pt, [ACTUATOR_NAMES.index(n) for n in names])
+        out.update(_shares(names, J.T @ (R @ nrm)))   # each actuator's rate along the normal
     return out
 
 
@@ -663,6 +666,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     hp = data["hand_pose"]
     T_po0 = np.linalg.inv(T_op)
     R_po = R_po0 = T_po0[:3, :3]
+    ext = np.asarray(load_catalog()[data["object"]].extents_m)
     meshes, objs = _parts(data["object"])
     probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
     faces = _face_planes(meshes)
@@ -782,9 +786,9 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     starts = _pinch_starts(kin, data["object"], digits, base, idx, lo, span, standoff_mm,
                            seed) + starts
     if site:   # the pad pinches do not start a side contact near its basin: sampled starts
-        side0, n_face = _side_starts(kin, data["object"], digits, site, sides, base, idx, lo,
-                                     span, standoff_mm, rng)
-        R_po = _align_thin_axis(data["object"], R_po, n_face)
+        side0, n_face = _side_starts(kin, ext, digits, site, sides, base, idx, lo, span,
+                                     standoff_mm, rng)
+        R_po = _align_thin_axis(ext, R_po, n_face)
         starts = side0 + starts
     bounds = (np.concatenate([np.zeros(len(idx)), np.full(3, -10.0)]),
               np.concatenate([np.ones(len(idx)), np.full(3, 10.0)]))
@@ -914,7 +918,6 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                [0.0, 0.0, -40.0], [-30.0, 0.0, -30.0], [-40.0, 0.0, 20.0]]
     clear_ok = 0.5e-3
     if sides:   # a side grasp slides in along the object's broad faces, its margin kept
-        ext = np.asarray(load_catalog()[data["object"]].extents_m)
         for k in np.argsort(ext)[1:]:
             for sgn in (1.0, -1.0):
                 offsets.append([round(float(v), 1) for v in sgn * 40.0 * R_po[:, k]])
