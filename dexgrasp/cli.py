@@ -127,11 +127,16 @@ def hand_linkages(ctx, as_json, plot):
 @click.option("--format", "fmt", type=click.Choice(["urdf"]), default="urdf", show_default=True)
 @click.option("-o", "--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output directory (created).")
+@click.option("--contact-margin-mm", type=click.FloatRange(0.0, 3.99), default=0.0,
+              show_default=True,
+              help="Write each phalanx's collision mesh this much smaller, for a simulator "
+                   "that pads convex shapes by a margin (PyBullet's URDF loader: 1 mm), so "
+                   "mesh plus margin is the true body; 0 writes the true bodies.")
 @click.pass_context
-def hand_export(ctx, fmt, out_dir):
+def hand_export(ctx, fmt, out_dir, contact_margin_mm):
     """Write a self-contained hand model (URDF + meshes)."""
     from dexgrasp.hand.urdf import write_urdf
-    path = write_urdf(_kin(ctx).spec, out_dir)
+    path = write_urdf(_kin(ctx).spec, out_dir, contact_margin_m=contact_margin_mm * 1e-3)
     click.echo(str(path))
 
 

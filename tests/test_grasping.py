@@ -138,7 +138,11 @@ def test_a_guarded_approach_stops_a_palm_that_errs_into_the_object(base):
 
 def test_protocol_presets_are_named_and_differ_from_the_default():
     assert set(PROTOCOLS) == {"dexgrasp", "dexgraspbench", "dexgraspnet2", "hard", "lenient",
-                              "guarded", "gentle"}
+                              "guarded", "gentle", "exact"}
+    # ``exact`` is the default with the phalanges' 1 mm Bullet margin compensated, nothing else
+    assert dataclasses.replace(get_protocol("exact"), name="dexgrasp",
+                               description=get_protocol("dexgrasp").description,
+                               world_overrides=()) == get_protocol("dexgrasp")
     # ``gentle`` is the default with a fixture that lets go gradually, nothing else
     assert dataclasses.replace(get_protocol("gentle"), name="dexgrasp",
                                description=get_protocol("dexgrasp").description,

@@ -117,6 +117,10 @@ class Protocol:
 #: gives an object to another takes to open
 GENTLE_RELEASE_S = 0.5
 
+#: ``exact`` preset: Bullet's URDF default collision margin [m], which PyBullet keeps on every
+#: multibody link (``WorldConfig.link_margin_inset_m``)
+EXACT_INSET_M = 1e-3
+
 #: ``guarded`` preset: the wrist force at which the arm stops moving in [N], half the approach
 #: criterion's 1 N so the few steps the arm needs to stop stay within it
 GUARD_N = 0.5
@@ -142,6 +146,13 @@ PROTOCOLS = {
                                         "if the object rises more than 3 cm"),
     "hard": replace(_DEFAULT, name="hard", world_overrides=(("friction", 0.4),),
                     description="the dexgrasp protocol with friction halved (0.8 -> 0.4)"),
+    "exact": replace(_DEFAULT, name="exact",
+                     world_overrides=(("link_margin_inset_m", EXACT_INSET_M),),
+                     description="the dexgrasp protocol with the hand's true contact "
+                                 "geometry: the phalanges loaded 1 mm smaller, so that "
+                                 "PyBullet's 1 mm link margin pads them back to the "
+                                 "python-fcl bodies (by default every phalanx touches 1 mm "
+                                 "early and neighbouring fingers 2 mm early)"),
     "guarded": replace(_DEFAULT, name="guarded", approach_guard_n=GUARD_N,
                        description="the dexgrasp protocol with a guarded approach: the arm "
                                    f"stops moving in once the hand presses the object with "

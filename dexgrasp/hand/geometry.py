@@ -28,7 +28,8 @@ from dexgrasp.errors import SpecError
 from dexgrasp.hand.names import FINGERS, LINK_NAMES, LONG_FINGERS, digit_links
 
 __all__ = ["PHALANX_EDGE_RADIUS", "KNUCKLE_MASS", "KNUCKLE_RADIUS", "SPHERE_SUBDIVISIONS",
-           "link_visual_meshes", "link_collision_meshes", "link_masses", "link_inertials",
+           "link_visual_meshes", "link_collision_meshes", "link_contact_meshes", "link_masses",
+           "link_inertials",
            "hand_dimensions", "geometry_links", "TIP_REGION_ELEVATION_DEG", "in_tip_region",
            "tip_dome"]
 
@@ -70,13 +71,15 @@ def _hull(points: np.ndarray) -> trimesh.Trimesh:
     return mesh
 
 
-def _rounded_box(lo, hi, radius: float) -> trimesh.Trimesh:
-    """Box [lo, hi] (3,) [m] with every edge and corner rounded by ``radius`` [m]."""
+def _rounded_box(lo, hi, radius: float, inset: float = 0.0) -> trimesh.Trimesh:
+    """Box [lo, hi] (3,) [m] with every edge and corner rounded by ``radius`` [m]; with
+    ``inset`` [m] every corner sphere is that much smaller about the same centre (the body
+    whose Minkowski sum with a ball of radius ``inset`` is the box)."""
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     r = min(radius, *(0.5 * (hi - lo)))
     a, b = lo + r, hi - r
     corners = [(x, y, z) for x in (a[0], b[0]) for y in (a[1], b[1]) for z in (a[2], b[2])]
-    return _hull(np.vstack([_sphere_points(c, r) for c in corners]))
+    return _hull(np.vstack([_sphere_points(c, r - inset) for c in corners]))
 
 
 def _palm(spec) -> trimesh.Trimesh:
@@ -86,21 +89,23 @@ def _palm(spec) -> trimesh.Trimesh:
                         p.corner_radius)
 
 
-def _phalanx(length: float, width: float, thickness: float, *, tip: bool) -> trimesh.Trimesh:
-    """One phalanx along +z of its link frame, z in [0, length] [m], centred in x and y."""
+def _phalanx(length: float, width: float, thickness: float, *, tip: bool,
+             inset: float = 0.0) -> trimesh.Trimesh:
+    """One phalanx along +z of its link frame, z in [0, length] [m], centred in x and y;
+    ``inset`` [m] as in :func:`_rounded_box`."""
     lo = np.array([-thickness / 2, -width / 2, 0.0])
     hi = np.array([thickness / 2, width / 2, length])
     if not tip:
-        return _rounded_box(lo, hi, PHALANX_EDGE_RADIUS)
+        return _rounded_box(lo, hi, PHALANX_EDGE_RADIUS, inset)
     r = min(PHALANX_EDGE_RADIUS, thickness / 2, width / 2)
     rt = min(thickness, width) / 2       # dome radius: the tip is round across the section
     if length < r + rt:
         raise SpecError(f"distal segment {length * 1e3:.1f} mm is shorter than its rounded "
                         f"tip ({(r + rt) * 1e3:.1f} mm)")
-    pts = [_sphere_points((x, y, r), r) for x in (lo[0] + r, hi[0] - r)
+    pts = [_sphere_points((x, y, r), r - inset) for x in (lo[0] + r, hi[0] - r)
            for y in (lo[1] + r, hi[1] - r)]
     dy = width / 2 - rt
-    pts += [_sphere_points((0.0, y, length - rt), rt) for y in (-dy, dy)]
+    pts += [_sphere_points((0.0, y, length - rt), rt - inset) for y in (-dy, dy)]
     return _hull(np.vstack(pts))
 
 
@@ -143,6 +148,29 @@ def link_collision_meshes(spec) -> dict[str, trimesh.Trimesh]:
     """``{link name: convex, watertight mesh}`` [m]; the bodies are convex, so these are the
     visual meshes."""
     return link_visual_meshes(spec)
+
+
+def link_contact_meshes(spec, margin_m: float) -> dict[str, trimesh.Trimesh]:
+    """The phalanges' collision meshes for a simulator that pads every convex shape by a
+    margin ``margin_m`` [m] (Bullet: its contact surface is the mesh's Minkowski sum with a
+    ball of that radius): each hull sphere ``margin_m`` smaller about the same centre, so
+    mesh plus margin is the body of :func:`link_collision_meshes` (the python-fcl one) to
+    within the icosphere's tessellation. The palm is returned as it is (a base body, whose
+    margin the world sets itself). ``margin_m`` must stay below the smallest rounding
+    radius (:data:`PHALANX_EDGE_RADIUS`)."""
+    if not 0.0 <= margin_m < PHALANX_EDGE_RADIUS:
+        raise ValueError(f"contact margin {margin_m * 1e3:g} mm outside [0, "
+                         f"{PHALANX_EDGE_RADIUS * 1e3:g}) mm")
+    if margin_m == 0.0:
+        return link_collision_meshes(spec)
+    meshes = {"palm": _palm(spec)}
+    for f in FINGERS:
+        dims = spec.digit(f)
+        for link, length, tip in zip(digit_links(f)[1:], dims.lengths, (False, False, True),
+                                     strict=True):
+            meshes[link] = _phalanx(length, dims.width, dims.thickness, tip=tip,
+                                    inset=margin_m)
+    return {n: meshes[n] for n in geometry_links()}
 
 
 def _parts_mass_g(spec) -> dict[str, float]:

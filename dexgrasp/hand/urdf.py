@@ -132,16 +132,22 @@ def urdf_string(spec, mesh_dir_rel: str = "meshes", *, name: str = "dexlink",
     return "".join(out)
 
 
-def write_urdf(spec, out_dir, *, name: str = "dexlink", inertia_floor: float = 0.0) -> Path:
+def write_urdf(spec, out_dir, *, name: str = "dexlink", inertia_floor: float = 0.0,
+               contact_margin_m: float = 0.0) -> Path:
     """Write ``out_dir/{name}.urdf`` and its meshes under ``out_dir/meshes/`` (binary STL,
-    [m]); return the URDF path. The folder is self-contained (relative mesh paths)."""
-    from dexgrasp.hand.geometry import link_collision_meshes, link_visual_meshes
+    [m]); return the URDF path. The folder is self-contained (relative mesh paths).
+
+    ``contact_margin_m`` [m]: the simulator that loads it pads each phalanx's collision mesh
+    by this margin, so the phalanges' collision meshes are written that much smaller
+    (:func:`dexgrasp.hand.geometry.link_contact_meshes`); 0 (the export for users) writes the
+    true bodies. Masses and inertias come from the true bodies either way."""
+    from dexgrasp.hand.geometry import link_contact_meshes, link_visual_meshes
 
     out = Path(out_dir)
     mesh_dir = out / "meshes"
     mesh_dir.mkdir(parents=True, exist_ok=True)
     for suffix, meshes in (("", link_visual_meshes(spec)),
-                           ("_collision", link_collision_meshes(spec))):
+                           ("_collision", link_contact_meshes(spec, contact_margin_m))):
         for link, mesh in meshes.items():
             mesh.export(mesh_dir / f"{link}{suffix}.stl", file_type="stl")
     path = out / f"{name}.urdf"

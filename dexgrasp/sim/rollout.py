@@ -109,15 +109,15 @@ def _urdf_cache_root() -> Path:
     return Path(base) / "urdf"
 
 
-def _cached_urdf(spec) -> Path:
+def _cached_urdf(spec, contact_margin_m: float = 0.0) -> Path:
     """The hand's URDF for PyBullet, written once per content: the key hashes the spec, the
     inertia floor and the source of the URDF and mesh writers, so an edit to any of them gets
     a new folder; a folder is completed under a temporary name and renamed into place, so
     concurrent workers never read a half-written one (and no folder is left per process)."""
     from dexgrasp.hand import geometry, urdf
     src = b"".join(Path(m.__file__).read_bytes() for m in (geometry, urdf))
-    key = hashlib.sha1(repr((spec.path, spec.raw.data, SIM_INERTIA_FLOOR)).encode() + src
-                       ).hexdigest()[:16]
+    key = hashlib.sha1(repr((spec.path, spec.raw.data, SIM_INERTIA_FLOOR, contact_margin_m)
+                            ).encode() + src).hexdigest()[:16]
     hit = _URDF_CACHE.get(key)
     if hit is not None and hit.exists():
         return hit
@@ -128,7 +128,8 @@ def _cached_urdf(spec) -> Path:
         import shutil
         root.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{key}-", dir=root))
-        urdf.write_urdf(spec, tmp, name=name, inertia_floor=SIM_INERTIA_FLOOR)
+        urdf.write_urdf(spec, tmp, name=name, inertia_floor=SIM_INERTIA_FLOOR,
+                        contact_margin_m=contact_margin_m)
         try:
             os.rename(tmp, final)
         except OSError:               # another process finished first: use its folder
@@ -151,7 +152,9 @@ class Rollout:
         self.world = World(world_config, gui=gui)
         self.cid = self.world.cid
         base = np.eye(4) if base_pose is None else np.asarray(base_pose, dtype=float)
-        self.hand = load_hand(self.cid, _cached_urdf(kin.spec), base_pose=base,
+        self.hand = load_hand(self.cid, _cached_urdf(kin.spec,
+                                                     self.world.config.link_margin_inset_m),
+                              base_pose=base,
                               fixed_base=fixed_base,
                               self_collision_pairs=_collision_pairs(kin.spec)
                               if self.world.config.self_collision else None)

@@ -43,6 +43,18 @@ class WorldConfig:
         margin, not its parts'), which keeps 1 mm and so touches 0.9 mm earlier than a
         one-part object; ``dexgrasp plan approach`` counts that
         (:func:`dexgrasp.grasping.approach.object_envelope_mm`).
+    link_margin_inset_m: how much smaller [m] the phalanges' collision meshes are loaded.
+        PyBullet's URDF loader pads every multibody link's convex hull by Bullet's URDF
+        default margin, 1 mm (``gUrdfDefaultCollisionMargin``; measured: two phalanges
+        python-fcl puts 1.02 mm apart overlap by 0.98 mm in ``getContactPoints``), and
+        ``collision_margin_m`` does not reach them; so by default (0) each phalanx is 1 mm
+        fatter in PyBullet than the body the planners and the python-fcl check use: every
+        digit meets an object 1 mm early, and neighbouring fingers at zero abduction (2 mm
+        apart) already touch. 1e-3 loads meshes shrunk by the margin
+        (:func:`dexgrasp.hand.geometry.link_contact_meshes`), whose contact surface is the
+        true body (the ``exact`` protocol). The library was tuned with 0; with 1e-3 13 of the
+        opposed-thumb variant's 23 passes and 5 of the built-in hand's 9 fail
+        (grasp_library/README.md, "The 1 mm Bullet margin on the phalanges").
     self_collision: non-adjacent hand links collide with each other (the fcl checker's
         pairs). A motor-level experiment in free motion may switch it off by a named override.
     """
@@ -57,6 +69,7 @@ class WorldConfig:
     contact_erp: float = 0.2
     joint_erp: float = 0.2
     collision_margin_m: float = 1e-4
+    link_margin_inset_m: float = 0.0
     self_collision: bool = True
     overrides: tuple = field(default=(), compare=False)
 
