@@ -71,10 +71,24 @@ def library_check(files, protocol, render, motors, spec, as_json):
             push = None if res.passed else _release_push_line(res)
             if push:
                 click.echo(f"      {push}")
+            cmd = _keyframe_collision_line(res)
+            if cmd:
+                click.echo(f"      {cmd}")
     if as_json:
         click.echo(json.dumps(out, indent=2, default=str))
     if failed:
         raise click.exceptions.Exit(1)
+
+
+def _keyframe_collision_line(res) -> str | None:
+    """The posture's own keyframes that command hand links into each other (deepest three),
+    as a note under the result line (``None``: none do)."""
+    hits = sorted(res.keyframe_self_collisions or (), key=lambda h: -h[3])
+    if not hits:
+        return None
+    each = ", ".join(f"{st}: {a}-{b} {d:.2f} mm" for st, a, b, d in hits[:3])
+    more = f" and {len(hits) - 3} more" if len(hits) > 3 else ""
+    return f"note: the keyframes command hand links into each other (python-fcl): {each}{more}"
 
 
 #: ``library check`` names the digits' pushes when the fixture carried more than this [N]

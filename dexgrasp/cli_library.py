@@ -43,18 +43,48 @@ def library_group():
 
 @library_group.command("validate")
 @click.argument("paths", nargs=-1, type=click.Path())
+@click.option("--self-collision", is_flag=True,
+              help="Also check that no keyframe before the squeeze commands two non-adjacent "
+                   "hand links into each other (python-fcl, the true link bodies; a squeeze "
+                   "drives past contact by design).")
+@click.option("--spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description for --self-collision (default: the built-in hand).")
 @click.pass_context
-def library_validate(ctx, paths):
+def library_validate(ctx, paths, self_collision, spec):
     """Check posture files (default: all of grasp_library/feix); every error is reported."""
     from dexgrasp.library.posture import posture_files, validate_file
     files, errors = posture_files(list(paths) or None)
+    valid = []
     for f in files:
-        errors += validate_file(f)
+        errs = validate_file(f)
+        errors += errs
+        if not errs:
+            valid.append(f)
+    if self_collision:
+        errors += _keyframe_collision_errors(valid, spec)
     for e in errors:
         click.echo(str(e))
     click.echo(f"{len(files)} files, {len(errors)} errors")
     if errors:
         ctx.exit(2)
+
+
+def _keyframe_collision_errors(files, spec) -> list:
+    """One ``file:line: keyframes[i].actuators_deg: ...`` error per overlapping link pair of
+    each keyframe before the squeeze (:func:`dexgrasp.grasping.check.
+    keyframe_self_collision_hits`)."""
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.check import keyframe_self_collision_hits
+    from dexgrasp.library.posture import load_posture, load_yaml
+    kin = kinematics_from_config({"hand": {"spec": spec}} if spec else {})
+    out = []
+    for f in files:
+        loc = load_yaml(f)
+        for i, stage, a, b, depth in keyframe_self_collision_hits(load_posture(f), kin):
+            out.append(loc.error(("keyframes", i, "actuators_deg"),
+                                 f"the {stage} keyframe commands {a} into {b} by {depth:.2f} "
+                                 f"mm (python-fcl)"))
+    return out
 
 
 @library_group.command("list")

@@ -389,3 +389,27 @@ def test_a_rollout_that_fails_before_its_first_record_is_a_failed_check_not_a_cr
                reason="physics blow-up: non-finite joint state")
     _record_approach(res, SimpleNamespace(wrist_stopped_t=None, link_order=[]), tr, 0.6)
     assert res.approach_contact_n is None and res.approach_contact_links == []
+
+
+def test_keyframe_self_collisions_list_what_the_posture_commands_not_the_squeeze(tmp_path):
+    """Opposed #9 as shipped commands its index (abducted 60 deg ulnar, flexed 93 deg) into
+    the straight middle finger's proximal phalanx at the pregrasp, 0.67 mm deep by python-fcl
+    (0.09 mm at the grasp); its squeeze, which drives the thumb 10 mm into the index where
+    the coin stops it, is not listed. The same file with every finger open lists nothing."""
+    from dexgrasp.grasping.check import keyframe_self_collisions
+    from dexgrasp.hand.spec import HandSpec
+    from dexgrasp.kinematics import HandKinematics
+    root = library_dir().parent
+    kin = HandKinematics.from_spec(HandSpec.load(
+        root.parent / "dexgrasp/hand/data/dexlink_opposed_thumb.yaml"))
+    path = root / "feix_opposed_thumb" / "09_palmar_pinch.yaml"
+    hits = keyframe_self_collisions(load_posture(path), kin)
+    assert {h[0] for h in hits} == {"pregrasp", "grasp"}
+    pre = {(a, b): d for st, a, b, d in hits if st == "pregrasp"}
+    assert pre == {("index_proximal", "middle_proximal"): pytest.approx(0.67, abs=0.02)}
+    data = yaml.safe_load(path.read_text())
+    for kf in data["keyframes"]:
+        kf["actuators_deg"] = {n: 0.0 for n in kf["actuators_deg"]}
+    open_hand = tmp_path / path.name
+    open_hand.write_text(yaml.safe_dump(data))
+    assert keyframe_self_collisions(load_posture(open_hand), kin) == []

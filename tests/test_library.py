@@ -271,6 +271,27 @@ def test_cli_validate_exit_codes(tmp_path, capsys):
     assert validate_paths([tmp_path / "missing.yaml"])[0].message == "no such file or directory"
 
 
+def test_cli_validate_self_collision_names_the_keyframe_line(capsys):
+    """``--self-collision``: opposed #9's pregrasp (line 14) and grasp (line 15) command the
+    index into the middle finger (python-fcl); #1 commands nothing into itself; without the
+    flag the same files are valid. A schema error is reported as before, not checked
+    further."""
+    root = library_dir().parent
+    spec = str(root.parent / "dexgrasp/hand/data/dexlink_opposed_thumb.yaml")
+    pinch = root / "feix_opposed_thumb" / "09_palmar_pinch.yaml"
+    wrap = root / "feix_opposed_thumb" / "01_large_diameter.yaml"
+    assert main(["library", "validate", str(pinch), str(wrap)]) == 0
+    capsys.readouterr()
+    assert main(["library", "validate", "--self-collision", "--spec", spec, str(pinch),
+                 str(wrap)]) == 2
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith(f"{pinch}:14: keyframes[0].actuators_deg: the pregrasp keyframe "
+                             f"commands index_proximal into middle_proximal by 0.67 mm")
+    assert out[1].startswith(f"{pinch}:15: keyframes[1].actuators_deg: the grasp keyframe")
+    assert out[-1] == "2 files, 2 errors"
+    assert main(["library", "validate", "--self-collision", "--spec", spec, str(wrap)]) == 0
+
+
 def test_cli_list_and_show_json(capsys):
     assert main(["library", "list", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)

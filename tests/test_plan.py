@@ -543,3 +543,49 @@ def test_robust_tuning_counts_a_pass_only_if_the_shifted_repeats_pass(tmp_path, 
         shifted = t["palm_shift_mm"] is not None     # a repeat: moved, and approaching guarded
         assert (moved > 0.01 and guard is not None) if shifted else guard is None
     assert robust_shifts_mm(1, 2, 0.5) == robust_shifts_mm(1, 2, 0.5) != robust_shifts_mm(2, 2, 0.5)
+
+
+def test_spread_turns_colliding_neighbours_apart_in_every_keyframe(tmp_path):
+    """The index and middle pressing on each other: the index turns radially and the middle
+    ulnarly by the same servo angle in every keyframe (a ring that no pair names stays), so
+    the python-fcl gap between their proximal phalanges grows at the grasp."""
+    from types import SimpleNamespace
+
+    from dexgrasp.collision.self_collision import HandCollision
+    from dexgrasp.grasping.check import PostureResult
+    from dexgrasp.grasping.plan import _colliding_neighbours
+    from dexgrasp.kinematics import HandKinematics
+    path = LIB / "14_tripod.yaml"
+    data = yaml.safe_load(path.read_text())
+    res = PostureResult("f", 14, "o", "dexgrasp", reasons=["self-collision"],
+                        self_collisions=[["middle_proximal", "index_proximal", 0.01],
+                                         ["thumb_distal", "middle_distal", 0.02],   # not a pair
+                                         ["index_distal", "ring_distal", 0.01]])    # not neighbours
+    ev = SimpleNamespace(data=data, results={Candidate(): res})
+    pairs = _colliding_neighbours(ev, Candidate())
+    assert pairs == (("index", "middle"),)
+    post0 = load_posture(path)
+    post = load_posture(_write(tmp_path, apply_candidate(data, Candidate(
+        spread_deg=4.0, spread_pairs=pairs)), path.name))
+    kin = HandKinematics.default()
+    hc = HandCollision(kin.spec)
+    tip = {}
+    for k0, k in zip(post0.keyframes, post.keyframes, strict=True):
+        d = np.degrees(k.actuators - k0.actuators)
+        moved = {n: round(float(v), 6) for n, v in zip(ACTUATOR_NAMES, d, strict=True) if v}
+        assert set(moved) <= {"index_abd", "middle_abd"} and moved, moved
+        for P, key in ((kin.forward(kin.actuators_to_joints(k0.actuators)), 0),
+                       (kin.forward(kin.actuators_to_joints(k.actuators)), 1)):
+            tip[key] = (P["index_tip"][1, 3], P["middle_tip"][1, 3],
+                        hc.distance("index_proximal", P["index_proximal"], "middle_proximal",
+                                    P["middle_proximal"]))
+        assert tip[1][0] > tip[0][0] and tip[1][1] < tip[0][1]   # index radial, middle ulnar
+        assert tip[1][2] > tip[0][2]
+    lim = actuator_limits_deg()
+    assert all(lim["index_abd"][0] <= np.degrees(k.actuators[ACTUATOR_NAMES.index(
+        "index_abd")]) <= lim["index_abd"][1] for k in post.keyframes)
+    assert "index-middle spread 4 deg apart" in Candidate(
+        spread_deg=4.0, spread_pairs=pairs).label()
+    # a passing result names no pairs
+    assert _colliding_neighbours(SimpleNamespace(results={Candidate(): PostureResult(
+        "f", 14, "o", "dexgrasp")}), Candidate()) == ()

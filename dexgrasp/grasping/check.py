@@ -104,6 +104,13 @@ class PostureResult:
     #: yaw]}`` (URDF fixed-axis roll-pitch-yaw). Staging the posture there puts the fixed
     #: object where the grasp holds it (``dexgrasp plan settle``). None: the settle not reached
     settled_hand_pose: dict | None = None
+    #: the posture's own commands, before any physics: non-adjacent hand links that overlap
+    #: (python-fcl, the true link bodies) at a keyframe's actuator targets, as ``[stage,
+    #: link_a, link_b, depth_mm]``, for every keyframe before the last squeeze (a squeeze
+    #: commands past contact by design). A pregrasp listed here starts the rollout with the hand
+    #: teleported into itself (PyBullet pushes the links apart); a grasp, a target the digits
+    #: can only reach through each other. A diagnostic, not a pass criterion
+    keyframe_self_collisions: list = field(default_factory=list)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -232,6 +239,27 @@ def _object_mesh(name: str):
     return trimesh.util.concatenate(list(parts)) if len(parts) > 1 else parts[0]
 
 
+def keyframe_self_collision_hits(posture, kin) -> list[tuple[int, str, str, str, float]]:
+    """``(keyframe index, stage, link_a, link_b, depth_mm)`` for every non-adjacent pair of
+    hand links that overlap (python-fcl) at the actuator targets of each keyframe of
+    ``posture`` before its last squeeze keyframe."""
+    hc = _hand_collision(kin.spec)
+    kfs = list(posture.keyframes)
+    last_sq = max((i for i, k in enumerate(kfs) if k.stage == "squeeze"), default=len(kfs))
+    out = []
+    for i, k in enumerate(kfs[:last_sq]):
+        P = kin.forward(kin.actuators_to_joints(k.actuators))
+        out += [(i, k.stage, c.link_a, c.link_b, round(c.depth * 1e3, 3))
+                for c in hc.check({n: P[n] for n in hc.links})]
+    return out
+
+
+def keyframe_self_collisions(posture, kin) -> list[list]:
+    """:attr:`PostureResult.keyframe_self_collisions`: ``[stage, link_a, link_b, depth_mm]``
+    of :func:`keyframe_self_collision_hits`."""
+    return [list(h[1:]) for h in keyframe_self_collision_hits(posture, kin)]
+
+
 def _penetration_mm(r, obj_name, body) -> tuple[float, list]:
     """Deepest hand-object penetration [mm] and non-adjacent self-collisions (python-fcl)."""
     from dexgrasp.sim.pybullet_hand import pose_to_matrix
@@ -293,6 +321,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
     feix = getattr(posture, "feix", None)
     res = PostureResult(str(getattr(posture, "path", "")), getattr(feix, "id", None),
                         posture.object, proto.name, motors=motors)
+    res.keyframe_self_collisions = keyframe_self_collisions(posture, kin)
     T_w_obj = np.eye(4)
     T_w_obj[2, 3] = OBJECT_HEIGHT_M
     T_w_palm = T_w_obj @ posture.hand_pose_T_object_palm

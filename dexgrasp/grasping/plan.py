@@ -31,6 +31,10 @@
   overdrive as tracking error, an index that meets it late little of it), so their squeeze
   forces differ by up to 10x and the fixture carries the difference; this gives every pressing
   motor the same tracking error;
+- ``spread_deg`` / ``spread_pairs``: neighbouring fingers that press on each other (a
+  python-fcl self-collision between their phalanges at the grasped state) turn apart by their
+  abduction servos in every keyframe, the radial one of each pair radially and the ulnar one
+  ulnarly (a finger between two such pairs stays), within limits;
 - ``clear``: the approach cleared first by :func:`dexgrasp.grasping.approach.clear_approach`
   (``dexgrasp plan approach --retreat``): digits that would press the object on the way in are
   opened in the pregrasp, a palm inside the object moved back. Tried right after the file
@@ -41,7 +45,8 @@ protocol (default ``dexgrasp``) as the final check. The search is deterministic 
 file as it is; the file with its approach cleared, if the approach pressed the object; then
 the contact-relative squeeze (10 and 5 deg past the stall) if any digit stalled on the object;
 then what its own failure points at: the digits that do not touch closed 8 and
-16 deg further, a palm that does not touch moved 2 and 4 mm palmar (towards the object), and,
+16 deg further, neighbouring fingers that press on each other spread 4 and 8 deg apart, a
+palm that does not touch moved 2 and 4 mm palmar (towards the object), and,
 when the hand pushed the object with a net force above 2 N at the instant the fixture let go
 (``release_net_force_palm_n``), the palm moved 3 and 6 mm so the object starts where the digits
 push it; squeeze 12 and 25 deg; for pad grasps the centring, for pad and side grasps the thumb
@@ -110,6 +115,9 @@ class Candidate:
     #: keyframe moves there and the squeeze drives ``stall_squeeze_deg`` past it
     stall_deg: tuple[tuple[str, float], ...] = ()
     stall_squeeze_deg: float = 0.0
+    #: neighbouring fingers ``(radial, ulnar)`` turned ``spread_deg`` apart by abduction
+    spread_deg: float = 0.0
+    spread_pairs: tuple[tuple[str, str], ...] = ()
 
     def label(self) -> str:
         s = "file" if self.squeeze_deg is None else f"{self.squeeze_deg:g}"
@@ -119,7 +127,14 @@ class Candidate:
                 f"{', thumb held at its grasp target' if self.thumb_post else ''}"
                 f"{_reach_label(self)}"
                 f"{', approach cleared' if self.clear else ''}"
-                f"{_stall_label(self)}")
+                f"{_stall_label(self)}{_spread_label(self)}")
+
+
+def _spread_label(c: Candidate) -> str:
+    if not (c.spread_deg and c.spread_pairs):
+        return ""
+    pairs = ", ".join(f"{r}-{u}" for r, u in c.spread_pairs)
+    return f", {pairs} spread {c.spread_deg:g} deg apart"
 
 
 def _stall_label(c: Candidate) -> str:
@@ -218,6 +233,8 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
             for n in list(kf["actuators_deg"]):
                 if n.endswith("_abd") and n != "thumb_abd":
                     kf["actuators_deg"][n] = round(cand.abd_scale * kf["actuators_deg"][n], 2)
+    if cand.spread_deg and cand.spread_pairs:
+        _spread(out, cand, kin)
     if cand.thumb_abd_deg:
         from dexgrasp.library.posture import actuator_limits_deg as _lim
         lo, hi = _lim()["thumb_abd"]
@@ -279,6 +296,58 @@ def _stalled(ev, cand) -> tuple[tuple[str, float], ...]:
     sq = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "squeeze")]
     return tuple((n, round(float(at[n]), 2)) for n, sign in _closing_dirs(data).items()
                  if (sq[n] - at[n]) * sign > _STALL_DEG)
+
+
+#: the four fingers from radial to ulnar (neighbours are adjacent here)
+_FINGER_ORDER = ("index", "middle", "ring", "little")
+#: neighbouring fingers that press on each other turn apart by this much [deg], then twice it
+_SPREAD_DEG = 4.0
+
+
+def _radial_sign(kin, finger: str) -> float:
+    """+1 if raising ``finger``'s abduction servo moves its fingertip radially (palm +y) at the
+    open hand, -1 if ulnarly (``kin``'s own convention, measured, not assumed)."""
+    from dexgrasp.hand.names import ACTUATOR_NAMES
+    a = np.zeros(len(ACTUATOR_NAMES))
+    y0 = kin.forward(kin.actuators_to_joints(a))[f"{finger}_tip"][1, 3]
+    a[ACTUATOR_NAMES.index(f"{finger}_abd")] = 0.05
+    y1 = kin.forward(kin.actuators_to_joints(a))[f"{finger}_tip"][1, 3]
+    return 1.0 if y1 > y0 else -1.0
+
+
+def _colliding_neighbours(ev, cand) -> tuple[tuple[str, str], ...]:
+    """Pairs ``(radial, ulnar)`` of neighbouring fingers whose phalanges collide (python-fcl,
+    at the grasped state) in ``cand``'s screened result."""
+    res = ev.results.get(cand)
+    if res is None or res.passed or not res.self_collisions:
+        return ()
+    from dexgrasp.library.posture import digit_of
+    order = _FINGER_ORDER
+    pairs = set()
+    for a, b, *_ in res.self_collisions:
+        da, db = digit_of(a), digit_of(b)
+        if da in order and db in order and abs(order.index(da) - order.index(db)) == 1:
+            pairs.add(tuple(sorted((da, db), key=order.index)))
+    return tuple(sorted(pairs, key=lambda pr: order.index(pr[0])))
+
+
+def _spread(out: dict, cand: Candidate, kin=None) -> None:
+    """Turn each pair of ``cand.spread_pairs`` apart by ``cand.spread_deg`` of abduction in
+    every keyframe (within limits), in place."""
+    from dexgrasp.library.posture import actuator_limits_deg
+    kin = kin or _default_kin()
+    lim = actuator_limits_deg()
+    radial = dict.fromkeys(_FINGER_ORDER, 0.0)     # [deg] towards palm +y
+    for r, u in cand.spread_pairs:
+        radial[r] += cand.spread_deg
+        radial[u] -= cand.spread_deg
+    eff = effective_actuators(out["keyframes"])
+    for kf, e in zip(out["keyframes"], eff, strict=True):
+        for f, d in radial.items():
+            if d:
+                n = f"{f}_abd"
+                kf["actuators_deg"][n] = round(float(np.clip(
+                    e[n] + _radial_sign(kin, f) * d, *lim[n])), 2)
 
 
 def _reach(out: dict, cand: Candidate) -> None:
@@ -578,6 +647,10 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     for deg in (8.0, 16.0):
         if short:
             done = done or trial(replace(best, reach_deg=deg, reach_digits=short))
+    spread = _colliding_neighbours(ev, best)   # fingers pressing on each other: apart
+    for deg in (_SPREAD_DEG, 2 * _SPREAD_DEG):
+        if spread:
+            done = done or trial(replace(best, spread_deg=deg, spread_pairs=spread))
     if _palm_short(ev, best):   # the palm does not touch: move it towards the object
         for mm in (2.0, 4.0):
             off = tuple(float(v) for v in np.asarray(best.offset_mm) + (mm, 0.0, 0.0))
