@@ -107,3 +107,11 @@ def test_cli_export_writes_inset_collision_meshes_on_request(tmp_path):
     res = CliRunner().invoke(cli, ["hand", "export", "-o", str(tmp_path / "x"),
                                     "--contact-margin-mm", "-1"])
     assert res.exit_code == 2 and "Traceback" not in res.output
+
+
+def test_an_inset_the_rounding_cannot_take_is_an_input_error():
+    from dexgrasp.errors import InputError
+    assert WorldConfig().with_overrides({"link_margin_inset_m": 1e-3}).link_margin_inset_m \
+        == MARGIN_M
+    with pytest.raises(InputError, match="link_margin_inset_m"):
+        WorldConfig().with_overrides({"link_margin_inset_m": PHALANX_EDGE_RADIUS})

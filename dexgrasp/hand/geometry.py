@@ -133,15 +133,19 @@ def geometry_links() -> tuple[str, ...]:
     return tuple(n for n in LINK_NAMES if not n.endswith("_knuckle"))
 
 
-def link_visual_meshes(spec) -> dict[str, trimesh.Trimesh]:
-    """``{link name: mesh}`` in the link's frame [m]; knuckles have no mesh."""
+def _link_meshes(spec, inset: float = 0.0) -> dict[str, trimesh.Trimesh]:
     meshes = {"palm": _palm(spec)}
     for f in FINGERS:
         dims = spec.digit(f)
         for link, length, tip in zip(digit_links(f)[1:], dims.lengths, (False, False, True),
                                      strict=True):
-            meshes[link] = _phalanx(length, dims.width, dims.thickness, tip=tip)
+            meshes[link] = _phalanx(length, dims.width, dims.thickness, tip=tip, inset=inset)
     return {n: meshes[n] for n in geometry_links()}
+
+
+def link_visual_meshes(spec) -> dict[str, trimesh.Trimesh]:
+    """``{link name: mesh}`` in the link's frame [m]; knuckles have no mesh."""
+    return _link_meshes(spec)
 
 
 def link_collision_meshes(spec) -> dict[str, trimesh.Trimesh]:
@@ -161,16 +165,7 @@ def link_contact_meshes(spec, margin_m: float) -> dict[str, trimesh.Trimesh]:
     if not 0.0 <= margin_m < PHALANX_EDGE_RADIUS:
         raise ValueError(f"contact margin {margin_m * 1e3:g} mm outside [0, "
                          f"{PHALANX_EDGE_RADIUS * 1e3:g}) mm")
-    if margin_m == 0.0:
-        return link_collision_meshes(spec)
-    meshes = {"palm": _palm(spec)}
-    for f in FINGERS:
-        dims = spec.digit(f)
-        for link, length, tip in zip(digit_links(f)[1:], dims.lengths, (False, False, True),
-                                     strict=True):
-            meshes[link] = _phalanx(length, dims.width, dims.thickness, tip=tip,
-                                    inset=margin_m)
-    return {n: meshes[n] for n in geometry_links()}
+    return _link_meshes(spec, margin_m) if margin_m else link_collision_meshes(spec)
 
 
 def _parts_mass_g(spec) -> dict[str, float]:

@@ -84,6 +84,10 @@ class WorldConfig:
                                  f"{', '.join(sorted(names))}")
         cfg = dataclasses.replace(self, **{k: type(getattr(self, k))(v)
                                            for k, v in overrides.items()})
+        from dexgrasp.hand.geometry import PHALANX_EDGE_RADIUS
+        if not 0.0 <= cfg.link_margin_inset_m < PHALANX_EDGE_RADIUS:
+            raise InputError(f"world.overrides.link_margin_inset_m: {cfg.link_margin_inset_m:g} "
+                             f"m outside [0, {PHALANX_EDGE_RADIUS:g}) m")
         return dataclasses.replace(cfg, overrides=tuple(sorted(overrides.items())))
 
     def to_dict(self) -> dict:
