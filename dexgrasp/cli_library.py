@@ -76,7 +76,7 @@ def _keyframe_collision_errors(files, spec) -> list:
     from dexgrasp.experiments.kinds.common import kinematics_from_config
     from dexgrasp.grasping.check import keyframe_self_collision_hits
     from dexgrasp.library.posture import load_posture, load_yaml
-    kin = kinematics_from_config({"hand": {"spec": spec}} if spec else {})
+    kin = kinematics_from_config({"hand": {"spec": spec}})   # None: the built-in hand
     out = []
     for f in files:
         loc = load_yaml(f)

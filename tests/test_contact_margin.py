@@ -16,6 +16,7 @@ from click.testing import CliRunner
 
 from dexgrasp.cli import cli
 from dexgrasp.collision.self_collision import HandCollision
+from dexgrasp.grasping.adapt import support
 from dexgrasp.grasping.protocol import get_protocol
 from dexgrasp.hand.geometry import PHALANX_EDGE_RADIUS, link_collision_meshes, link_contact_meshes
 from dexgrasp.kinematics import HandKinematics
@@ -31,7 +32,7 @@ def kin():
 
 
 def _support(mesh, u):
-    return (np.asarray(mesh.vertices) @ u.T).max(axis=0)
+    return np.array([support(mesh, d) for d in u])
 
 
 def test_contact_mesh_plus_the_margin_is_the_true_body(kin):

@@ -341,13 +341,12 @@ def _spread(out: dict, cand: Candidate, kin=None) -> None:
     for r, u in cand.spread_pairs:
         radial[r] += cand.spread_deg
         radial[u] -= cand.spread_deg
+    turn = {f: _radial_sign(kin, f) * d for f, d in radial.items() if d}   # [deg] servo
     eff = effective_actuators(out["keyframes"])
     for kf, e in zip(out["keyframes"], eff, strict=True):
-        for f, d in radial.items():
-            if d:
-                n = f"{f}_abd"
-                kf["actuators_deg"][n] = round(float(np.clip(
-                    e[n] + _radial_sign(kin, f) * d, *lim[n])), 2)
+        for f, d in turn.items():
+            n = f"{f}_abd"
+            kf["actuators_deg"][n] = round(float(np.clip(e[n] + d, *lim[n])), 2)
 
 
 def _reach(out: dict, cand: Candidate) -> None:
