@@ -8,6 +8,7 @@ import json
 import click
 
 from dexgrasp.grasping.approach import DEFAULT_MARGIN_MM, PALM_MARGIN_MM
+from dexgrasp.grasping.pregrasp import DEFAULT_CLEARANCE_MM
 from dexgrasp.grasping.protocol import PROTOCOLS
 
 __all__ = ["plan_group"]
@@ -373,7 +374,8 @@ def plan_settle(files, protocol, rounds, dst_spec, write, as_json):
                              log=None if as_json else (lambda m: click.echo(f"  {m}")))
         return res.data, res
 
-    _resolve_files(files, dst_spec, write, as_json, solve, lambda res: res.to_dict(), text)
+    _resolve_files(files, dst_spec, write, as_json, solve, lambda res: res.to_dict(), text,
+                   pregrasp=False)   # moves the hand pose only, not the keyframes
 
 
 @plan_group.command("approach")
@@ -427,19 +429,70 @@ def plan_approach(files, margin_mm, palm_margin_mm, samples, retreat, dst_spec, 
         raise click.exceptions.Exit(1)
 
 
+@plan_group.command("pregrasp")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--clearance-mm", default=DEFAULT_CLEARANCE_MM, show_default=True,
+              type=click.FloatRange(0.0, 1.5),
+              help="Smallest python-fcl gap kept between non-adjacent hand links [mm].")
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description (default: the built-in hand).")
+@click.option("--write", is_flag=True, help="Write the cleared pregrasp into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_pregrasp(files, clearance_mm, dst_spec, write, as_json):
+    """Clear the pregrasp of POSTURE_FILE... of self-collisions: the validation rollout
+    teleports the hand to the first keyframe, so a first keyframe that puts two non-adjacent
+    hand links into each other (python-fcl, the true bodies) starts the physics with the hand
+    inside itself. The digits of each pair closer than the clearance are opened, straightened
+    or turned on one actuator, as little as clears it and without sweeping a digit into the
+    object on the approach; the grasp and squeeze targets are kept.
+
+    Reports per file the pairs closer than the clearance before [mm, negative: overlap], what
+    moved and what is still too close. Exit 0 when every pregrasp is clear afterwards, 1
+    otherwise. Judge the result with `dexgrasp library check`; see
+    dexgrasp.grasping.pregrasp."""
+    from dexgrasp.grasping.plan import leading_comments
+    from dexgrasp.grasping.pregrasp import clear_pregrasp
+
+    rows = _resolve_files(files, dst_spec, write, as_json,
+                          lambda data, dst, hc: clear_pregrasp(data, kin=dst, hc=hc,
+                                                               clearance_mm=clearance_mm),
+                          lambda fix: fix.to_dict(), _pregrasp_text, header=leading_comments,
+                          pregrasp=False)
+    if any(r["blocked"] for r in rows):
+        raise click.exceptions.Exit(1)
+
+
+def _pregrasp_text(fix) -> str:
+    """One line of `plan pregrasp` from a :class:`~dexgrasp.grasping.pregrasp.PregraspFix`."""
+    from dexgrasp.grasping.pregrasp import moved_text
+    if not fix.before:
+        return f"pregrasp clear (every pair at least {fix.clearance_mm:g} mm apart)"
+    pairs = ", ".join(f"{a}-{b} {d:+.2f}" for a, b, d in fix.before)
+    moved = moved_text(fix.moved)
+    changes = ", ".join(f"{n} {a:g} -> {b:g}" for n, (a, b) in fix.changed_deg.items())
+    return (f"closer than {fix.clearance_mm:g} mm: {pairs} mm; "
+            f"{moved + ' (' + changes + ' deg)' if moved else 'nothing moved'}"
+            f"{'; still too close: ' + ', '.join(fix.blocked) if fix.blocked else ''}")
+
+
 def _kin(spec_path):
     from dexgrasp.experiments.kinds.common import kinematics_from_config
     return kinematics_from_config({"hand": {"spec": spec_path}})
 
 
-def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, header=None):
+def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, header=None,
+                   pregrasp=True):
     """Load every file first (exit 2 on a bad one), re-solve each, report, optionally write
-    (keeping the file's leading comments through ``header``, default :func:`_header`)."""
+    (keeping the file's leading comments through ``header``, default :func:`_header`).
+    With ``pregrasp`` every re-solved posture also gets its first keyframe cleared of
+    self-collisions (:func:`dexgrasp.grasping.pregrasp.clear_pregrasp`), since the rollout
+    teleports the hand there; the row then says what that moved under ``pregrasp``."""
     from pathlib import Path
 
     from dexgrasp.errors import InputError
     from dexgrasp.grasping.check import _hand_collision
     from dexgrasp.grasping.plan import _header, dump_posture_text
+    from dexgrasp.grasping.pregrasp import clear_pregrasp
     from dexgrasp.library.posture import load_posture
     from dexgrasp.yamlio import safe_load
     for f in files:
@@ -453,13 +506,20 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, hea
             new, fit = solve(safe_load(text), dst, hc)
         except ValueError as exc:          # e.g. no thumb and finger to plan a pad grasp for
             raise InputError(f"{f}: {exc}") from None
-        rows.append({"file": f, **to_json(fit)})
+        row = {"file": f, **to_json(fit)}
+        extra = ""
+        if pregrasp and new != safe_load(text):
+            new, pfix = clear_pregrasp(new, kin=dst, hc=hc)
+            if pfix.before:
+                row["pregrasp"] = pfix.to_dict()
+                extra = f"; pregrasp {_pregrasp_text(pfix)}"
+        rows.append(row)
         write_f = write and new != safe_load(text)    # an unchanged file is not rewritten
         if write_f:
             Path(f).write_text(dump_posture_text(new, (header or _header)(text)))
             load_posture(f)
         if not as_json:
-            click.echo(f"{f}: {to_text(fit)}{'  (written)' if write_f else ''}")
+            click.echo(f"{f}: {to_text(fit)}{extra}{'  (written)' if write_f else ''}")
     if as_json:
         click.echo(json.dumps(rows, indent=2))
     return rows

@@ -392,8 +392,9 @@ def test_a_rollout_that_fails_before_its_first_record_is_a_failed_check_not_a_cr
 
 
 def test_keyframe_self_collisions_list_what_the_posture_commands_not_the_squeeze(tmp_path):
-    """Opposed #9 as shipped commands its index (abducted 60 deg ulnar, flexed 93 deg) into
-    the straight middle finger's proximal phalanx at the pregrasp, 0.67 mm deep by python-fcl
+    """Opposed #9 as shipped until 2026-12-21 (before `plan pregrasp` turned its pregrasp index
+    back to -27.4 deg) commands its index (abducted 60 deg ulnar, flexed 93 deg) into the
+    straight middle finger's proximal phalanx at the pregrasp, 0.67 mm deep by python-fcl
     (0.09 mm at the grasp); its squeeze, which drives the thumb 10 mm into the index where
     the coin stops it, is not listed. The same file with every finger open lists nothing."""
     from dexgrasp.grasping.check import keyframe_self_collisions
@@ -402,7 +403,10 @@ def test_keyframe_self_collisions_list_what_the_posture_commands_not_the_squeeze
     root = library_dir().parent
     kin = HandKinematics.from_spec(HandSpec.load(
         root.parent / "dexgrasp/hand/data/dexlink_opposed_thumb.yaml"))
-    path = root / "feix_opposed_thumb" / "09_palmar_pinch.yaml"
+    shipped = root / "feix_opposed_thumb" / "09_palmar_pinch.yaml"
+    path = tmp_path / "old" / shipped.name
+    path.parent.mkdir()
+    path.write_text(shipped.read_text().replace("index_abd: -27.4,", "index_abd: -60.0,", 1))
     hits = keyframe_self_collisions(load_posture(path), kin)
     assert {h[0] for h in hits} == {"pregrasp", "grasp"}
     pre = {(a, b): d for st, a, b, d in hits if st == "pregrasp"}

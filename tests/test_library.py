@@ -271,14 +271,16 @@ def test_cli_validate_exit_codes(tmp_path, capsys):
     assert validate_paths([tmp_path / "missing.yaml"])[0].message == "no such file or directory"
 
 
-def test_cli_validate_self_collision_names_the_keyframe_line(capsys):
-    """``--self-collision``: opposed #9's pregrasp (line 14) and grasp (line 15) command the
-    index into the middle finger (python-fcl); #1 commands nothing into itself; without the
-    flag the same files are valid. A schema error is reported as before, not checked
-    further."""
+def test_cli_validate_self_collision_names_the_keyframe_line(capsys, tmp_path):
+    """``--self-collision``: opposed #9 as shipped until 2026-12-21 (before `plan pregrasp`):
+    its pregrasp (line 14) and grasp (line 15) command the index into the middle finger
+    (python-fcl); #1 commands nothing into itself; without the flag the same files are valid.
+    A schema error is reported as before, not checked further."""
     root = library_dir().parent
     spec = str(root.parent / "dexgrasp/hand/data/dexlink_opposed_thumb.yaml")
-    pinch = root / "feix_opposed_thumb" / "09_palmar_pinch.yaml"
+    shipped = root / "feix_opposed_thumb" / "09_palmar_pinch.yaml"
+    pinch = tmp_path / shipped.name
+    pinch.write_text(shipped.read_text().replace("index_abd: -27.4,", "index_abd: -60.0,", 1))
     wrap = root / "feix_opposed_thumb" / "01_large_diameter.yaml"
     assert main(["library", "validate", str(pinch), str(wrap)]) == 0
     capsys.readouterr()

@@ -155,6 +155,8 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
                     f"; auto-grasp closing fraction per digit {closed} (1 = the template's "
                     f"grasp, {s_max:g} = never touched); squeeze {squeeze_deg:g} deg past "
                     f"contact.")
+    from dexgrasp.grasping.pregrasp import clear_pregrasp
+    out, _ = clear_pregrasp(out, kin=kin)   # the rollout teleports the hand there
     return out
 
 

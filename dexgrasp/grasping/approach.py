@@ -291,6 +291,23 @@ def _digit_scale(sw, shape, digit, lim, margin_mm) -> float | None:
     return _bisect(clear, 0.0, 1.0)[0]
 
 
+def with_pregrasp(data: dict, shape: dict) -> tuple[dict, list[str]]:
+    """A copy of raw posture mapping ``data`` whose first keyframe takes the actuator values of
+    ``shape`` [deg] where they differ from its own, and the names that changed; the later
+    keyframes get a changed actuator's former value written out where they relied on the
+    first, so every later stage keeps its targets."""
+    from dexgrasp.grasping.plan import effective_actuators
+    out = copy.deepcopy(data)
+    eff = effective_actuators(data["keyframes"])
+    changed = [n for n in ACTUATOR_NAMES if abs(shape[n] - eff[0][n]) > 1e-9]
+    for kf, e in zip(out["keyframes"][1:], eff[1:], strict=True):
+        for n in changed:
+            kf["actuators_deg"].setdefault(n, round(e[n], 2))
+    for n in changed:
+        out["keyframes"][0]["actuators_deg"][n] = float(shape[n])
+    return out, changed
+
+
 def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_MARGIN_MM,
                    palm_margin_mm: float = PALM_MARGIN_MM, samples: int = DEFAULT_SAMPLES,
                    retreat: bool = False,
@@ -298,7 +315,7 @@ def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_
     """A copy of raw posture mapping ``data`` whose approach keeps ``margin_mm`` (the palm
     ``palm_margin_mm``) from the object where opening the digits (and, with ``retreat``,
     moving the grasp pose back) can do it, and what was done (module docstring)."""
-    from dexgrasp.grasping.plan import effective_actuators, shift_palm
+    from dexgrasp.grasping.plan import shift_palm
     from dexgrasp.library.posture import actuator_limits_deg
     kin, hc = _defaults(kin, hc)
     lim = actuator_limits_deg()
@@ -322,15 +339,7 @@ def clear_approach(data: dict, *, kin=None, hc=None, margin_mm: float = DEFAULT_
         if ok(hi):
             back = _bisect(lambda r: not ok(r), 0.0, hi)[1]
     after = _sweep(sw, shape, back) if back > 0.0 else opened_sweep
-    out = copy.deepcopy(data)
-    changed = [n for n in ACTUATOR_NAMES if abs(shape[n] - pre[n]) > 1e-9]
-    if changed:
-        eff = effective_actuators(data["keyframes"])
-        for kf, e in zip(out["keyframes"][1:], eff[1:], strict=True):
-            for n in changed:        # later stages keep their former targets
-                kf["actuators_deg"].setdefault(n, round(e[n], 2))
-        for n in changed:
-            out["keyframes"][0]["actuators_deg"][n] = float(shape[n])
+    out, changed = with_pregrasp(data, shape)
     if back > 0.0:
         shift_palm(out, _unit(sw.offset) * back * 1e3)
     fix = ApproachFix(before, after, opened, back * 1e3,

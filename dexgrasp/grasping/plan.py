@@ -259,6 +259,9 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
     # short digit that stalled (on a neighbour, say) must still close further
     if cand.reach_deg and cand.reach_digits:
         _reach(out, cand)
+    if out["keyframes"][0] != data["keyframes"][0]:   # the rollout teleports the hand there
+        from dexgrasp.grasping.pregrasp import clear_pregrasp
+        out, _ = clear_pregrasp(out, kin=kin)
     return out
 
 

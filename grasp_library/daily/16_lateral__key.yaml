@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.02, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 41.59, middle_pip: 32.14, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.02, index_abd: -0.0, index_mcp: 22.4, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 41.59, middle_pip: 32.14, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 2.54, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 32.1, index_pip: 51.08, middle_mcp: 110.0, middle_pip: 85.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 2.54, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 57.1, index_pip: 76.08, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
@@ -30,4 +30,6 @@ notes: >-
   2.5 mm, palm 0.5 mm; closest +1.0 mm before, +2.5 mm after): opened the pregrasp thumb
   x0.02, middle x0.39. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5
   mm; closest +1.6 mm before, +2.5 mm after): opened the pregrasp middle x0.96; moved the
-  grasp pose 0.9 mm back along the approach.
+  grasp pose 0.9 mm back along the approach. Pregrasp cleared by `dexgrasp plan pregrasp`
+  (clearance 0.5 mm; the first keyframe put thumb_distal-index_proximal into each other,
+  deepest 1.42 mm): index_mcp 27.9 -> 22.4 deg.

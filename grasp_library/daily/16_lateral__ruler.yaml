@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 1.7, index_abd: -0.0, index_mcp: 27.9, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 50.59, middle_pip: 39.09, ring_abd: 0.0, ring_mcp: 45.27, ring_pip: 34.98, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 3.46, index_abd: -0.0, index_mcp: 26.54, index_pip: 44.5, middle_abd: -0.0, middle_mcp: 50.59, middle_pip: 39.09, ring_abd: 0.0, ring_mcp: 45.27, ring_pip: 34.98, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 3.5, thumb_mcp: 0.0, thumb_ip: 0.0, index_mcp: 33.3, index_pip: 52.96, middle_mcp: 110.0, middle_pip: 85.0, ring_mcp: 110.0, ring_pip: 85.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 15.5, index_mcp: 45.3, index_pip: 64.96, middle_mcp: 110.0, middle_pip: 85.0, ring_mcp: 110.0, ring_pip: 85.0}}
 expected_contacts:
@@ -22,4 +22,6 @@ notes: >-
   closing fraction per digit {'thumb': 1.8, 'index': 1.8} (1 = the template's grasp, 1.8 =
   never touched); squeeze 12 deg past contact. Approach cleared by `dexgrasp plan approach`
   (margin 2.5 mm, palm 0.5 mm; closest +1.0 mm before, +2.5 mm after): opened the pregrasp
-  middle x0.46, ring x0.41.
+  middle x0.46, ring x0.41. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm;
+  the first keyframe put thumb_distal-index_proximal, thumb_distal-index_middle into each
+  other, deepest 0.87 mm): thumb_cmc 1.7 -> 3.46, index_mcp 27.9 -> 26.54 deg.

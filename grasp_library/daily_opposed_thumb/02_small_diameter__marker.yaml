@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -48.0, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -48.0, thumb_cmc: 62.93, thumb_mcp: 29.04, thumb_ip: 70.14, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 107.92, ring_pip: 85.44, little_mcp: 69.62, little_pip: 85.44}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 50.93, thumb_mcp: 41.04, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 119.92, ring_pip: 89.02, little_mcp: 81.62, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 50.93, thumb_mcp: 41.04, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 119.92, ring_pip: 89.02, little_mcp: 81.62, little_pip: 89.02, thumb_abd: -48.0}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,4 +21,6 @@ notes: >-
   Feix #2 Small Diameter adapted from 02_small_diameter.yaml (prim_cylinder_small) to marker
   by `dexgrasp plan adapt`: palm moved -4.0 mm along its normal; auto-grasp closing fraction
   per digit {'thumb': 0.72, 'index': 1.8, 'middle': 1.8, 'ring': 0.96, 'little': 0.96} (1 =
-  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Pregrasp cleared by
+  `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put palm-thumb_proximal into
+  each other, deepest 3.98 mm): thumb_abd -48 -> -56.94 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -48.0, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -48.0, thumb_cmc: 48.93, thumb_mcp: 38.72, thumb_ip: 78.59, index_mcp: 74.75, index_pip: 78.13, middle_mcp: 74.8, middle_pip: 78.08, ring_mcp: 62.66, ring_pip: 74.74, little_mcp: 38.95, little_pip: 81.61}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 38.93, thumb_mcp: 50.72, thumb_ip: 80.0, index_mcp: 84.75, index_pip: 88.13, middle_mcp: 84.8, middle_pip: 88.08, ring_mcp: 72.66, ring_pip: 84.74, little_mcp: 48.95, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 38.93, thumb_mcp: 50.72, thumb_ip: 80.0, index_mcp: 84.75, index_pip: 88.13, middle_mcp: 84.8, middle_pip: 88.08, ring_mcp: 72.66, ring_pip: 84.74, little_mcp: 48.95, little_pip: 89.02, thumb_abd: -48.0}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -29,4 +29,6 @@ notes: >-
   VF2: 3 of ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal',
   'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal',
   'little_proximal', 'little_middle', 'little_distal'] touch the object (middle_distal,
-  ring_distal, little_distal; digits little ....
+  ring_distal, little_distal; digits little .... Pregrasp cleared by `dexgrasp plan pregrasp`
+  (clearance 0.5 mm; the first keyframe put palm-thumb_proximal into each other, deepest 3.98
+  mm): thumb_abd -48 -> -56.94 deg.

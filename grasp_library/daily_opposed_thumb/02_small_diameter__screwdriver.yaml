@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -48.0, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -48.0, thumb_cmc: 59.37, thumb_mcp: 32.26, thumb_ip: 72.96, index_mcp: 111.2, index_pip: 81.42, middle_mcp: 111.2, middle_pip: 81.42, ring_mcp: 112.0, ring_pip: 89.0, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 47.37, thumb_mcp: 44.26, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 120.0, ring_pip: 89.02, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 47.37, thumb_mcp: 44.26, thumb_ip: 80.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 120.0, ring_pip: 89.02, little_mcp: 120.0, little_pip: 89.02, thumb_abd: -48.0}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -21,4 +21,6 @@ notes: >-
   Feix #2 Small Diameter adapted from 02_small_diameter.yaml (prim_cylinder_small) to
   screwdriver by `dexgrasp plan adapt`: palm moved 3.5 mm along its normal; auto-grasp closing
   fraction per digit {'thumb': 0.8, 'index': 0.92, 'middle': 0.92, 'ring': 1.0, 'little': 1.8}
-  (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Pregrasp
+  cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  palm-thumb_proximal into each other, deepest 3.98 mm): thumb_abd -48 -> -56.94 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 10.11, middle_mcp: 92.86, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: -7.47, little_mcp: 76.4, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 5.97, middle_mcp: 92.86, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: -3.95, little_mcp: 76.4, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 17.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 96.44, index_pip: 0.91, middle_abd: 10.11, middle_mcp: 97.0, middle_pip: 0.16, ring_abd: -0.53, ring_mcp: 97.88, ring_pip: 0.0, little_abd: -7.47, little_mcp: 120.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.6, index_mcp: 108.44, index_pip: 12.91, middle_mcp: 109.0, middle_pip: 12.16, ring_mcp: 109.88, little_mcp: 120.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.6, index_mcp: 108.44, index_pip: 12.91, middle_mcp: 109.0, middle_pip: 12.16, ring_mcp: 109.88, little_mcp: 120.0, middle_abd: 10.11, little_abd: -7.47}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
@@ -29,4 +29,8 @@ notes: >-
   deg, approach cleared; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the
   object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
   'middle_distal', 'ring_distal', 'little_distal'] touch the object (none; digits none), need
-  4 link(s) on 4 digit(s); disturbance +x: object rubiks_cube flung away ....
+  4 link(s) on 4 digit(s); disturbance +x: object rubiks_cube flung away .... Pregrasp cleared
+  by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  index_distal-middle_distal, ring_distal-little_distal, index_middle-middle_middle,
+  ring_middle-little_middle, ring_middle-little_distal into each other, deepest 1.06 mm):
+  middle_abd 10.11 -> 5.97, little_abd -7.47 -> -3.95 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 10.11, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 6.06, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 28.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 120.0, index_pip: 5.85, middle_abd: 10.11, middle_mcp: 114.0, middle_pip: 1.55, ring_abd: -0.53, ring_mcp: 120.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 40.6, index_mcp: 120.0, index_pip: 17.85, middle_mcp: 120.0, middle_pip: 13.55, ring_mcp: 120.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 40.6, index_mcp: 120.0, index_pip: 17.85, middle_mcp: 120.0, middle_pip: 13.55, ring_mcp: 120.0, middle_abd: 10.11}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal], min: 3, min_digits: 3}
@@ -21,4 +21,7 @@ notes: >-
   Feix #7 Prismatic 3 Finger adapted from 07_prismatic_3_finger.yaml (prim_cylinder_prismatic)
   to eraser by `dexgrasp plan adapt`: palm moved 25.0 mm along its normal; auto-grasp closing
   fraction per digit {'thumb': 0.68, 'index': 1.8, 'middle': 0.76, 'ring': 1.8} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Pregrasp cleared by
+  `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  index_distal-middle_distal, index_middle-middle_middle into each other, deepest 1.00 mm):
+  middle_abd 10.11 -> 6.06 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 10.11, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 6.06, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 23.69, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 117.71, index_pip: 12.56, middle_abd: 10.11, middle_mcp: 86.47, middle_pip: 7.68, ring_abd: -0.53, ring_mcp: 120.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 28.69, index_mcp: 120.0, index_pip: 17.56, middle_mcp: 91.47, middle_pip: 12.68, ring_mcp: 120.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 28.69, index_mcp: 120.0, index_pip: 17.56, middle_mcp: 91.47, middle_pip: 12.68, ring_mcp: 120.0, middle_abd: 10.11}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal], min: 3, min_digits: 3}
@@ -28,4 +28,7 @@ notes: >-
   middle_pip stalled; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object
   (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
   'middle_distal', 'ring_distal'] touch the object (none; digits none), need 3 link(s) on 3
-  digit(s); disturbance +x: object matchbox flung away; disturbance -x: object ....
+  digit(s); disturbance +x: object matchbox flung away; disturbance -x: object .... Pregrasp
+  cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  index_distal-middle_distal, index_middle-middle_middle into each other, deepest 1.00 mm):
+  middle_abd 10.11 -> 6.06 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -60.0, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -27.4, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 53.48, thumb_mcp: 8.0, thumb_ip: 8.0, index_abd: -60.0, index_mcp: 120.0, index_pip: 8.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 65.48, index_mcp: 120.0, index_pip: 8.0, thumb_mcp: 8.0, thumb_ip: 8.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 65.48, index_mcp: 120.0, index_pip: 8.0, thumb_mcp: 8.0, thumb_ip: 8.0, index_abd: -60.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -27,4 +27,6 @@ notes: >-
   further; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none;
   digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal'] touch the object
   (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: object sticky_notes flung
-  away; disturbance -x: object sticky_notes flung away ....
+  away; disturbance -x: object sticky_notes flung away .... Pregrasp cleared by `dexgrasp plan
+  pregrasp` (clearance 0.5 mm; the first keyframe put index_proximal-middle_proximal into each
+  other, deepest 0.67 mm): index_abd -60 -> -27.4 deg.

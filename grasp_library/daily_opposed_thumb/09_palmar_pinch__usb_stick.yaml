@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -60.0, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -27.4, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 24.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -60.0, index_mcp: 120.0, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 36.48, index_mcp: 120.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 36.48, index_mcp: 120.0, index_abd: -60.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -21,4 +21,6 @@ notes: >-
   Feix #9 Palmar Pinch adapted from 09_palmar_pinch.yaml (coin_us_quarter) to usb_stick by
   `dexgrasp plan adapt`: palm moved 4.0 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 0.96, 'index': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact.
+  12 deg past contact. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
+  first keyframe put index_proximal-middle_proximal into each other, deepest 0.67 mm):
+  index_abd -60 -> -27.4 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 14.41, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -21.61, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 10.64, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 14.41, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -19.53, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 12.79, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 10.07, thumb_mcp: 9.38, thumb_ip: 0.1, index_abd: -21.61, index_mcp: 34.67, index_pip: 19.61, middle_abd: -16.95, middle_mcp: 39.64, middle_pip: 14.38, ring_abd: 10.64, ring_mcp: 39.83, ring_pip: 14.04, little_abd: 24.38, little_mcp: 46.27, little_pip: 8.97}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 20.07, thumb_mcp: 19.38, thumb_ip: 10.1, index_mcp: 44.67, index_pip: 29.61, middle_mcp: 49.64, middle_pip: 24.38, ring_mcp: 49.83, ring_pip: 24.04, little_mcp: 56.27, little_pip: 18.97}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 20.07, thumb_mcp: 19.38, thumb_ip: 10.1, index_mcp: 44.67, index_pip: 29.61, middle_mcp: 49.64, middle_pip: 24.38, ring_mcp: 49.83, ring_pip: 24.04, little_mcp: 56.27, little_pip: 18.97, index_abd: -21.61, ring_abd: 10.64}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
@@ -32,3 +32,7 @@ notes: >-
   (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal',
   'middle_distal', 'ring_distal', 'little_distal'] touch the object (none; digits none), need
   4 link(s) on 4 digit(s); disturbance +x: object bowl flung away; disturbance -x: ....
+  Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  middle_distal-ring_distal, index_distal-middle_distal, index_middle-middle_middle,
+  middle_middle-ring_middle into each other, deepest 0.79 mm): index_abd -21.61 -> -19.53,
+  ring_abd 10.64 -> 12.79 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 16.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -21.61, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 10.64, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 16.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -19.53, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 12.79, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 42.71, thumb_mcp: 27.07, thumb_ip: 18.54, index_abd: -21.61, index_mcp: 17.13, index_pip: 14.96, middle_abd: -16.95, middle_mcp: 19.54, middle_pip: 12.42, ring_abd: 10.64, ring_mcp: 19.65, ring_pip: 12.24, little_abd: 24.38, little_mcp: 23.59, little_pip: 8.73}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 47.71, thumb_mcp: 32.07, thumb_ip: 23.54, index_mcp: 22.13, index_pip: 19.96, middle_mcp: 24.54, middle_pip: 17.42, ring_mcp: 24.65, ring_pip: 17.24, little_mcp: 28.59, little_pip: 13.73}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 47.71, thumb_mcp: 32.07, thumb_ip: 23.54, index_mcp: 22.13, index_pip: 19.96, middle_mcp: 24.54, middle_pip: 17.42, ring_mcp: 24.65, ring_pip: 17.24, little_mcp: 28.59, little_pip: 13.73, index_abd: -21.61, ring_abd: 10.64}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal, ring_distal, little_distal], min: 4, min_digits: 4}
@@ -28,4 +28,7 @@ notes: >-
   index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp, little_pip stalled;
   full-protocol result FAIL: VF2: 1 of ['index_distal', 'middle_distal', 'ring_distal',
   'little_distal'] touch the object (index_distal; digits index), need 4 link(s) on 4
-  digit(s).
+  digit(s). Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe
+  put middle_distal-ring_distal, index_distal-middle_distal, index_middle-middle_middle,
+  middle_middle-ring_middle into each other, deepest 0.79 mm): index_abd -21.61 -> -19.53,
+  ring_abd 10.64 -> 12.79 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -47.47, index_mcp: 89.11, index_pip: 0.0, middle_abd: -36.73, middle_mcp: 66.2, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 24.95, thumb_mcp: 2.84, thumb_ip: 2.86, index_abd: -47.47, index_mcp: 119.11, index_pip: 1.07, middle_abd: -36.73, middle_mcp: 93.2, middle_pip: 20.16, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 36.95, thumb_mcp: 14.84, thumb_ip: 14.86, index_mcp: 120.0, index_pip: 13.07, middle_mcp: 105.2, middle_pip: 32.16}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 36.95, thumb_mcp: 14.84, thumb_ip: 14.86, index_mcp: 120.0, index_pip: 13.07, middle_mcp: 105.2, middle_pip: 32.16, index_abd: -47.47, middle_abd: -36.73}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
@@ -21,4 +21,7 @@ notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to bottle_cap by `dexgrasp plan
   adapt`: palm moved 0.0 mm along its normal; auto-grasp closing fraction per digit {'thumb':
   1.0, 'index': 1.2, 'middle': 1.08} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact.
+  12 deg past contact. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
+  first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70 mm):
+  index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29, middle_mcp
+  66.2 -> 5.94 deg.

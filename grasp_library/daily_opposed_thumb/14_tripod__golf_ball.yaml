@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -47.47, index_mcp: 89.11, index_pip: 0.0, middle_abd: -36.73, middle_mcp: 66.2, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 17.21, thumb_mcp: 9.02, thumb_ip: 0.06, index_abd: -47.47, index_mcp: 97.51, index_pip: 6.72, middle_abd: -36.73, middle_mcp: 74.2, middle_pip: 25.6, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 22.21, thumb_mcp: 14.02, thumb_ip: 5.06, index_mcp: 102.51, index_pip: 11.72, middle_mcp: 79.2, middle_pip: 30.6}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 22.21, thumb_mcp: 14.02, thumb_ip: 5.06, index_mcp: 102.51, index_pip: 11.72, middle_mcp: 79.2, middle_pip: 30.6, index_abd: -47.47, middle_abd: -36.73}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
@@ -25,4 +25,7 @@ notes: >-
   dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 3 screened rollouts): squeeze file deg,
   offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
   thumb_cmc, thumb_mcp, thumb_ip, index_mcp, index_pip, middle_mcp, middle_pip stalled;
-  full-protocol result PASS.
+  full-protocol result PASS. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm;
+  the first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70 mm):
+  index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29, middle_mcp
+  66.2 -> 5.94 deg.

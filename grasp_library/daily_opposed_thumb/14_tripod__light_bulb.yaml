@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -47.47, index_mcp: 89.11, index_pip: 0.0, middle_abd: -36.73, middle_mcp: 66.2, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 22.97, thumb_mcp: 9.7, thumb_ip: 9.72, index_abd: -47.47, index_mcp: 98.11, index_pip: 8.04, middle_abd: -36.73, middle_mcp: 89.2, middle_pip: 19.2, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 34.97, thumb_mcp: 21.7, thumb_ip: 21.72, index_mcp: 110.11, index_pip: 20.04, middle_mcp: 101.2, middle_pip: 31.2}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 34.97, thumb_mcp: 21.7, thumb_ip: 21.72, index_mcp: 110.11, index_pip: 20.04, middle_mcp: 101.2, middle_pip: 31.2, index_abd: -47.47, middle_abd: -36.73}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
@@ -28,4 +28,7 @@ notes: >-
   0 of ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
   VF2: 0 of ['index_distal', 'middle_distal'] touch the object (none; digits none), need 2
   link(s) on 2 digit(s); disturbance +x: object light_bulb flung away; disturbance -x: object
-  light_bulb flung ....
+  light_bulb flung .... Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
+  first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70 mm):
+  index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29, middle_mcp
+  66.2 -> 5.94 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -47.47, index_mcp: 87.13, index_pip: 0.0, middle_abd: -36.73, middle_mcp: 66.2, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -5.53, index_mcp: 10.16, index_pip: 0.0, middle_abd: -1.87, middle_mcp: 1.19, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 17.96, thumb_mcp: 2.04, thumb_ip: 2.06, index_abd: -47.47, index_mcp: 90.11, index_pip: 0.04, middle_abd: -36.73, middle_mcp: 87.2, middle_pip: 15.68, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.96, thumb_mcp: 14.04, thumb_ip: 14.06, index_mcp: 102.11, index_pip: 12.04, middle_mcp: 99.2, middle_pip: 27.68}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.96, thumb_mcp: 14.04, thumb_ip: 14.06, index_mcp: 102.11, index_pip: 12.04, middle_mcp: 99.2, middle_pip: 27.68, index_abd: -47.47, middle_abd: -36.73}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
@@ -27,4 +27,7 @@ notes: >-
   seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts): squeeze
   file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, approach
   cleared; full-protocol result FAIL: VF2: 1 of ['index_distal', 'middle_distal'] touch the
-  object (middle_distal; digits middle), need 2 link(s) on 2 digit(s).
+  object (middle_distal; digits middle), need 2 link(s) on 2 digit(s). Pregrasp cleared by
+  `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  middle_proximal-ring_proximal into each other, deepest 0.70 mm): index_abd -47.47 -> -5.53,
+  index_mcp 87.13 -> 10.16, middle_abd -36.73 -> -1.87, middle_mcp 66.2 -> 1.19 deg.

@@ -11,9 +11,9 @@ approach:
   offset_mm: [0.0, 0.0, -40.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 49.7, thumb_cmc: 11.54, thumb_mcp: 2.86, thumb_ip: 0.0, index_abd: 18.44, index_mcp: 14.43, index_pip: 0.0, middle_abd: -30.19, middle_mcp: 17.38, middle_pip: 0.0, ring_abd: 50.0, ring_mcp: 21.55, ring_pip: 0.0, little_abd: 0.0, little_mcp: 24.6, little_pip: 18.25}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 49.7, thumb_cmc: 11.54, thumb_mcp: 2.86, thumb_ip: 0.0, index_abd: 18.44, index_mcp: 14.43, index_pip: 0.0, middle_abd: -30.19, middle_mcp: 17.38, middle_pip: 0.0, ring_abd: 50.0, ring_mcp: 21.55, ring_pip: 0.0, little_abd: 41.38, little_mcp: 24.6, little_pip: 18.25}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 49.7, thumb_cmc: 29.54, thumb_mcp: 20.86, thumb_ip: 4.35, index_abd: 18.44, index_mcp: 44.43, index_pip: 0.0, middle_abd: -30.19, middle_mcp: 47.38, middle_pip: 1.73, ring_abd: 50.0, ring_mcp: 52.55, ring_pip: 0.0, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 41.54, thumb_mcp: 32.86, thumb_ip: 16.35, index_mcp: 56.43, middle_mcp: 59.38, middle_pip: 13.73, ring_mcp: 64.55, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 41.54, thumb_mcp: 32.86, thumb_ip: 16.35, index_mcp: 56.43, middle_mcp: 59.38, middle_pip: 13.73, ring_mcp: 64.55, little_mcp: 120.0, little_pip: 89.02, little_abd: 0.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal], min: 3, min_digits: 3}
@@ -30,3 +30,6 @@ notes: >-
   N (little_distal); VF2: 1 of ['index_middle', 'index_distal', 'middle_middle',
   'middle_distal', 'ring_middle', 'ring_distal'] touch the object (middle_distal; digits
   middle), need 3 link(s) on 3 digit(s); disturbance +x: drift 50.9 mm, rot 42.4 deg ....
+  Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  ring_proximal-little_proximal, ring_middle-little_middle, ring_proximal-little_middle into
+  each other, deepest 10.40 mm): little_abd 0 -> 41.38 deg.

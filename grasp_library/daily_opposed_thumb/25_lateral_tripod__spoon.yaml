@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 6.73, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 57.9, index_mcp: 92.18, index_pip: 1.41, middle_abd: -22.83, middle_mcp: 60.6, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 6.73, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 57.9, index_mcp: 92.18, index_pip: 1.41, middle_abd: -18.23, middle_mcp: 60.6, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 18.51, thumb_mcp: 13.13, thumb_ip: 10.2, index_abd: 57.9, index_mcp: 118.11, index_pip: 24.69, middle_abd: -22.83, middle_mcp: 113.84, middle_pip: 61.04, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 30.51, thumb_mcp: 25.13, thumb_ip: 22.2, middle_mcp: 120.0, middle_pip: 73.04}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 30.51, thumb_mcp: 25.13, thumb_ip: 22.2, middle_mcp: 120.0, middle_pip: 73.04, middle_abd: -22.83}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
   - {vf: 2, links: [middle_middle, middle_distal], min: 1, min_digits: 1}
@@ -21,4 +21,6 @@ notes: >-
   Feix #25 Lateral Tripod adapted from 25_lateral_tripod.yaml (prim_rod_pen) to spoon by
   `dexgrasp plan adapt`: palm moved 16.4 mm along its normal; auto-grasp closing fraction per
   digit {'thumb': 0.36, 'middle': 1.8} (1 = the template's grasp, 1.8 = never touched);
-  squeeze 12 deg past contact.
+  squeeze 12 deg past contact. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm;
+  the first keyframe put none overlapping into each other, deepest -0.12 mm): middle_abd
+  -22.83 -> -18.23 deg.

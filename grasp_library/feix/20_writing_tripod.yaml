@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 42.62, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 51.86, index_mcp: 33.09, index_pip: 18.89, middle_abd: -42.32, middle_mcp: 3.48, middle_pip: 6.35}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 42.62, thumb_cmc: 6.36, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 51.86, index_mcp: 33.09, index_pip: 18.89, middle_abd: -42.32, middle_mcp: 3.48, middle_pip: 6.35}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 42.62, thumb_cmc: 6.93, thumb_mcp: 17.59, thumb_ip: 9.64, index_abd: 51.86, index_mcp: 78.09, index_pip: 63.89, middle_abd: -42.32, middle_mcp: 48.48, middle_pip: 51.35}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 6.93, thumb_mcp: 17.59, thumb_ip: 9.64, index_mcp: 103.09, index_pip: 88.89, middle_mcp: 73.48, middle_pip: 76.35}}
 expected_contacts:
@@ -31,4 +31,7 @@ notes: >-
   the thumb's proximal phalanx (12.8 N, not its pad: this thumb cannot face the pen with its
   pad), the middle fingertip (2.7 N) and the ring's middle phalanx (9.2 N) hold the pen.
   Fragile: with the palm moved 1 mm along palm +x, -x, +y, -y it passes 1 of 4 (-x and -y put
-  the thumb's metacarpal on the pen instead, +y loses the middle finger's contact).
+  the thumb's metacarpal on the pen instead, +y loses the middle finger's contact). Pregrasp
+  cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  thumb_distal-index_proximal, thumb_distal-index_middle into each other, deepest 9.72 mm):
+  thumb_cmc 0 -> 6.36 deg.

@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: -10, index_mcp: 30, middle_mcp: 30, ring_mcp: 30, little_mcp: 30}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: -10, index_mcp: 22.77, middle_mcp: 30, ring_mcp: 30, little_mcp: 30}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {middle_mcp: 56.8, ring_mcp: 46.03, little_mcp: 36.88, thumb_mcp: 0.06, thumb_ip: 0.0, index_mcp: 18.98, index_pip: 10.16, middle_pip: 9.28, ring_pip: 9.18, little_pip: 8.72}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 10.06, thumb_ip: 10.0, index_mcp: 28.98, index_pip: 20.16, middle_mcp: 66.8, middle_pip: 19.28, ring_mcp: 56.03, ring_pip: 19.18, little_mcp: 46.88, little_pip: 18.72}}
 expected_contacts:
@@ -32,3 +32,5 @@ notes: >-
   'thumb_proximal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0
   of ['index_middle', 'index_distal', 'middle_middle', 'middle_distal', 'ring_middle',
   'ring_distal', 'little_middle', 'little_distal'] touch the object (none; digits none) ....
+  Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  thumb_distal-index_proximal into each other, deepest 1.92 mm): index_mcp 30 -> 22.77 deg.

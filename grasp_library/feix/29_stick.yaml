@@ -10,7 +10,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.44, index_abd: -0.0, index_mcp: 25.69, index_pip: 40.99, middle_abd: -0.0, middle_mcp: 38.4, middle_pip: 29.67, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60, thumb_cmc: 0.44, index_abd: -0.0, index_mcp: 22.85, index_pip: 40.99, middle_abd: -0.0, middle_mcp: 38.4, middle_pip: 29.67, ring_abd: 0.0, ring_mcp: 110, ring_pip: 85, little_abd: 0.0, little_mcp: 110, little_pip: 85}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 0.04, index_mcp: 8.56, index_pip: 64.1, middle_mcp: 110.0, middle_pip: 85.0, thumb_mcp: 2.34, thumb_ip: 0.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 10.04, thumb_mcp: 12.34, thumb_ip: 10.0, index_mcp: 18.56, index_pip: 74.1, middle_mcp: 110.0, middle_pip: 85.0}}
 expected_contacts:
@@ -28,4 +28,6 @@ notes: >-
   ['thumb_metacarpal', 'thumb_proximal', 'thumb_distal'] touch the object (none; digits none),
   need 1 link(s) on 1 digit(s); VF2: 0 of ['index_proximal', 'index_middle', 'index_distal']
   touch the object (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: object
-  prim_stick ....
+  prim_stick .... Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first
+  keyframe put thumb_distal-index_proximal into each other, deepest 0.59 mm): index_mcp 25.69
+  -> 22.85 deg.

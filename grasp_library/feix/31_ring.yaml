@@ -10,9 +10,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_mcp: 35.77, middle_pip: 27.64, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 50.88, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -11.52, index_mcp: 0.0, index_pip: 17.35}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_mcp: 35.77, middle_pip: 27.64, ring_mcp: 110, ring_pip: 85, little_mcp: 110, little_pip: 85, thumb_abd: 50.88, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -11.44, index_mcp: 0.0, index_pip: 17.35}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.88, thumb_cmc: 3.17, thumb_mcp: 2.08, thumb_ip: 2.05, index_abd: -11.52, index_mcp: 20.87, index_pip: 42.35, middle_mcp: 110.0, middle_pip: 85.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 28.17, thumb_mcp: 27.08, thumb_ip: 27.05, index_mcp: 45.87, index_pip: 67.35}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 28.17, thumb_mcp: 27.08, thumb_ip: 27.05, index_mcp: 45.87, index_pip: 67.35, index_abd: -11.52}}
 expected_contacts:
   - {vf: 1, links: [thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
@@ -27,4 +27,6 @@ notes: >-
   mm; closest +1.6 mm before, +2.5 mm after): opened the pregrasp middle x0.96. Tuned by
   `dexgrasp plan tune` (protocol dexgrasp, seed 0, 8 screened rollouts): squeeze 25 deg,
   offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, object centred between the
-  tips; full-protocol result PASS.
+  tips; full-protocol result PASS. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5
+  mm; the first keyframe put none overlapping into each other, deepest -0.49 mm): index_abd
+  -11.52 -> -11.44 deg.

@@ -10,25 +10,32 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -51.5, index_mcp: 0.0, index_pip: 38.81, middle_abd: 0.0, middle_mcp: 28.24, middle_pip: 20.95, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.13, thumb_mcp: 0.02, thumb_ip: 0.08, index_abd: -51.5, index_mcp: 1.16, index_pip: 63.81, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 12.13, thumb_mcp: 12.02, thumb_ip: 12.08, index_abd: -51.5, index_mcp: 13.16, index_pip: 75.81, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -9.56, index_mcp: 0.0, index_pip: 26.53, middle_abd: 0.0, middle_mcp: 28.24, middle_pip: 20.95, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.0, thumb_mcp: 0.73, thumb_ip: 0.0, index_abd: -51.5, index_mcp: 0.0, index_pip: 63.51, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 10.0, thumb_mcp: 10.73, thumb_ip: 10.0, index_abd: -51.5, index_mcp: 10.0, index_pip: 73.51, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
 notes: >-
-  Feix #33 Inferior Pincer: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic, python-
-  fcl): pads {'thumb': 0.99, 'index': 0.99} mm from the object's surface (target 1), pad normals
-  {'thumb': 12.2, 'index': 24.5} deg off the direction to it, worst penetration 0.26 mm,
-  opposition gap 0.273, the other fingers curled; pregrasp opened 25 deg, approach offset [-40,
-  0, 0] mm (least sweep clearance -0.4 mm), squeeze 12 deg past the grasp. Approach cleared by
-  `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest -0.8 mm before, +1.6 mm after):
-  opened the pregrasp middle x0.24; moved the grasp pose 1.0 mm back along the approach. The
-  object is the 20 mm sphere (was the 6 mm bead, which the thumb and index tips met around and
-  let slip; the opposed-thumb library uses the same sphere). `dexgrasp library check` (protocol
-  dexgrasp): PASS, drift 7.5 mm, rotation 14.9 deg (the limit is 15), epsilon 0.20, weakest
-  contact 7.8 N (thumb_distal), release shift 6.2 mm. With the palm moved 1 mm along palm +x,
-  -x, +y or -y (four `library check --spec` runs) it passes 1 of 4 (the others turn the sphere
-  16-25 deg under the pushes: the built-in thumb's pad pushes across the index pad, and the
-  sphere rolls): a pass by a thread. `plan settle` found no better staging (its round 1 lost the
-  thumb's contact).
+  Feix #33 Inferior Pincer: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic,
+  python- fcl): pads {'thumb': 0.99, 'index': 0.99} mm from the object's surface (target 1),
+  pad normals {'thumb': 12.2, 'index': 24.5} deg off the direction to it, worst penetration
+  0.26 mm, opposition gap 0.273, the other fingers curled; pregrasp opened 25 deg, approach
+  offset [-40, 0, 0] mm (least sweep clearance -0.4 mm), squeeze 12 deg past the grasp.
+  Approach cleared by `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest -0.8 mm
+  before, +1.6 mm after): opened the pregrasp middle x0.24; moved the grasp pose 1.0 mm back
+  along the approach. The object is the 20 mm sphere (was the 6 mm bead, which the thumb and
+  index tips met around and let slip; the opposed-thumb library uses the same sphere).
+  `dexgrasp library check` (protocol dexgrasp): PASS, drift 7.5 mm, rotation 14.9 deg (the
+  limit is 15), epsilon 0.20, weakest contact 7.8 N (thumb_distal), release shift 6.2 mm. With
+  the palm moved 1 mm along palm +x, -x, +y or -y (four `library check --spec` runs) it passes
+  1 of 4 (the others turn the sphere 16-25 deg under the pushes: the built-in thumb's pad
+  pushes across the index pad, and the sphere rolls): a pass by a thread. `plan settle` found
+  no better staging (its round 1 lost the thumb's contact). Pregrasp cleared by `dexgrasp plan
+  pregrasp` (clearance 0.5 mm; the first keyframe put index_distal-middle_middle,
+  index_distal-middle_distal, index_proximal-middle_proximal, index_middle-middle_middle,
+  index_middle-middle_proximal into each other, deepest 8.38 mm): index_abd -51.5 -> -9.56,
+  index_pip 38.81 -> 26.53 deg. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 2
+  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
+  thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc, thumb_mcp, thumb_ip, index_mcp,
+  index_pip stalled; full-protocol result PASS.

@@ -11,7 +11,7 @@ approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -48.0, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 120, index_pip: 88.5, middle_mcp: 120, middle_pip: 88.5, ring_mcp: 112, ring_pip: 89, little_mcp: 72.1, little_pip: 89, thumb_abd: -48.0, thumb_cmc: 50.46, thumb_mcp: 40.33, thumb_ip: 80.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -8.0, thumb_cmc: 10.46, thumb_mcp: 80.33, thumb_ip: 40.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 120.0, ring_pip: 89.02, little_mcp: 112.1, little_pip: 89.02}}
 expected_contacts:
@@ -29,4 +29,6 @@ notes: >-
   dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 10 screened rollouts): squeeze 40 deg, offset
   (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +12 deg; full-protocol result PASS.
   `dexgrasp library check --spec` (protocol dexgrasp): PASS, drift 1.9 mm, rotation 5.6 deg,
-  epsilon 0.314.
+  epsilon 0.314. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first
+  keyframe put palm-thumb_proximal into each other, deepest 3.98 mm): thumb_abd -48 -> -56.94
+  deg.

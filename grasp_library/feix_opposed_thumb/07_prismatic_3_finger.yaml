@@ -11,7 +11,7 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 10.11, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 11.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 89.44, index_pip: 0.0, middle_abd: 6.06, middle_mcp: 95.0, middle_pip: 0.0, ring_abd: -0.53, ring_mcp: 84.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 36.6, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 2.05, index_mcp: 114.44, index_pip: 3.25, middle_abd: 10.11, middle_mcp: 120.0, middle_pip: 2.04, ring_abd: -0.53, ring_mcp: 109.88, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 48.6, thumb_mcp: 12.0, thumb_ip: 12.0, index_abd: 2.05, index_mcp: 120.0, index_pip: 15.25, middle_abd: 10.11, middle_mcp: 120.0, middle_pip: 14.04, ring_abd: -0.53, ring_mcp: 120.0, ring_pip: 12.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
 expected_contacts:
@@ -26,4 +26,6 @@ notes: >-
   clearance 2.9 mm), squeeze 12 deg past the grasp. Tuned by `dexgrasp plan tune` (protocol
   dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts):
   squeeze file deg, offset (0.0, 0.2, 3.0) mm, finger abduction x1, thumb_abd +0 deg;
-  full-protocol result PASS.
+  full-protocol result PASS. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm;
+  the first keyframe put index_distal-middle_distal, index_middle-middle_middle into each
+  other, deepest 1.00 mm): middle_abd 10.11 -> 6.06 deg.

@@ -11,7 +11,7 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -60.0, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -27.4, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 25.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -60.0, index_mcp: 117.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 37.48, thumb_mcp: 12.0, thumb_ip: 12.0, index_abd: -60.0, index_mcp: 120.0, index_pip: 12.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
 expected_contacts:
@@ -22,4 +22,6 @@ notes: >-
   fcl): pads {'thumb': 1.0, 'index': 1.0} mm from the object's surface (target 1), pad normals
   {'thumb': 6.6, 'index': 6.5} deg off the direction to it, worst penetration 0 mm, opposition
   gap 0.065, the other fingers open; pregrasp opened 25 deg, approach offset [-40, 0, 0] mm
-  (least sweep clearance 3.6 mm), squeeze 12 deg past the grasp.
+  (least sweep clearance 3.6 mm), squeeze 12 deg past the grasp. Pregrasp cleared by `dexgrasp
+  plan pregrasp` (clearance 0.5 mm; the first keyframe put index_proximal-middle_proximal into
+  each other, deepest 0.67 mm): index_abd -60 -> -27.4 deg.

@@ -11,7 +11,7 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 16.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -21.61, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 10.64, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 16.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -19.53, index_mcp: 3.46, index_pip: 0.0, middle_abd: -16.95, middle_mcp: 6.54, middle_pip: 0.0, ring_abd: 12.79, ring_mcp: 6.3, ring_pip: 0.0, little_abd: 24.38, little_mcp: 10.22, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 41.15, thumb_mcp: 17.17, thumb_ip: 11.63, index_abd: -21.61, index_mcp: 28.46, index_pip: 5.86, middle_abd: -16.95, middle_mcp: 31.54, middle_pip: 2.7, ring_abd: 10.64, ring_mcp: 31.3, ring_pip: 2.49, little_abd: 24.38, little_mcp: 35.22, little_pip: 0.2}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 50.46, thumb_cmc: 47.15, thumb_mcp: 23.17, thumb_ip: 17.63, index_abd: -21.61, index_mcp: 40.46, index_pip: 17.86, middle_abd: -16.95, middle_mcp: 43.54, middle_pip: 14.7, ring_abd: 10.64, ring_mcp: 43.3, ring_pip: 14.49, little_abd: 24.38, little_mcp: 47.22, little_pip: 12.2}}
 expected_contacts:
@@ -34,4 +34,7 @@ notes: >-
   0.21 N, release shift 15.9 mm (the disc still slides towards the palm when the fixture lets
   go). Fragile: thumb squeezes of 4 and 8 deg fail, and with the palm moved 1 mm along palm
   +x, -x, +y, -y it passes 1 of 4; every one of those holds the disc in all six directions but
-  presses it with a middle phalanx instead of a fingertip.
+  presses it with a middle phalanx instead of a fingertip. Pregrasp cleared by `dexgrasp plan
+  pregrasp` (clearance 0.5 mm; the first keyframe put middle_distal-ring_distal,
+  index_distal-middle_distal, index_middle-middle_middle, middle_middle-ring_middle into each
+  other, deepest 0.79 mm): index_abd -21.61 -> -19.53, ring_abd 10.64 -> 12.79 deg.

@@ -11,7 +11,7 @@ approach:
   offset_mm: [0.0, 0.0, -40.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 14.79, thumb_mcp: 26.74, thumb_ip: 58.13, index_abd: -9.06, index_mcp: 0.0, index_pip: 51.45}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 14.79, thumb_mcp: 26.74, thumb_ip: 58.13, index_abd: -3.88, index_mcp: 0.0, index_pip: 51.45}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 40.93, thumb_cmc: 10.1, thumb_mcp: 44.21, thumb_ip: 35.12, index_abd: -9.06, index_mcp: 23.88, index_pip: 54.78}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 40.93, thumb_cmc: 7.6, thumb_mcp: 52.15, thumb_ip: 23.12, index_abd: -9.06, index_mcp: 35.88, index_pip: 56.38}}
 expected_contacts:
@@ -34,10 +34,13 @@ notes: >-
   object fixed) and the index pressed the sphere onto it once the fixture let go (release
   shift 1.3 mm). Re-staged by `dexgrasp plan settle` (protocol dexgrasp, round 1) where that
   grasp settled: the hand pose moved 22.7 mm and turned 8.9 deg (the sphere turned in the
-  pinch, and the palm, about 140 mm away, swings with it). `dexgrasp library check --spec` (protocol
-  dexgrasp): PASS, drift 0.8 mm, rotation 4.2 deg, both fingertips 5.3 N (6.8 and 6.0 N at the
-  end of the squeeze), release shift 0.46 mm, epsilon 0 (two contacts resist no torque about
-  the line between them). The contacts sit 71 deg (thumb, with the ulnar side of its tip) and
-  59 deg (index) up their domes. The index's proximal phalanx presses the middle finger's with
-  6.5 N. With the palm moved 1 mm along palm +-x and +-y it passes 4 of 4 (fingertips 5.4-6.6
-  N).
+  pinch, and the palm, about 140 mm away, swings with it). `dexgrasp library check --spec`
+  (protocol dexgrasp): PASS, drift 0.8 mm, rotation 4.2 deg, both fingertips 5.3 N (6.8 and
+  6.0 N at the end of the squeeze), release shift 0.46 mm, epsilon 0 (two contacts resist no
+  torque about the line between them). The contacts sit 71 deg (thumb, with the ulnar side of
+  its tip) and 59 deg (index) up their domes. The index's proximal phalanx presses the middle
+  finger's with 6.5 N. With the palm moved 1 mm along palm +-x and +-y it passes 4 of 4
+  (fingertips 5.4-6.6 N). Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
+  first keyframe put index_middle-middle_middle, index_proximal-middle_proximal,
+  index_middle-middle_proximal into each other, deepest 1.45 mm): index_abd -9.06 -> -3.88
+  deg.

@@ -11,7 +11,7 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 6.73, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 57.9, index_mcp: 92.18, index_pip: 1.41, middle_abd: -22.83, middle_mcp: 60.6, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 6.73, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: 57.9, index_mcp: 92.18, index_pip: 1.41, middle_abd: -18.23, middle_mcp: 60.6, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 39.46, thumb_mcp: 36.46, thumb_ip: 28.34, index_abd: 57.9, index_mcp: 118.11, index_pip: 24.69, middle_abd: -22.83, middle_mcp: 90.18, middle_pip: 33.91, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 54.97, thumb_cmc: 49.46, thumb_mcp: 46.46, thumb_ip: 38.34, index_abd: 57.9, index_mcp: 120.0, index_pip: 34.69, middle_abd: -22.83, middle_mcp: 100.18, middle_pip: 43.91, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
 expected_contacts:
@@ -34,4 +34,6 @@ notes: >-
   epsilon 0 (two main contacts resist no torque about the line between them). Fragile: with
   the palm moved 1 mm along palm +x, -x, +y, -y it passes 2 of 4 (+x and +y lose the pen).
   Seed 0 (same recipe, tuned to squeeze 20 deg) also passed, at rotation 14.98 deg and 0 of 4
-  with the palm moved, so seed 2 was kept.
+  with the palm moved, so seed 2 was kept. Pregrasp cleared by `dexgrasp plan pregrasp`
+  (clearance 0.5 mm; the first keyframe put none overlapping into each other, deepest -0.12
+  mm): middle_abd -22.83 -> -18.23 deg.

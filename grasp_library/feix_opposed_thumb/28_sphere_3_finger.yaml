@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -12.83, index_mcp: 51.43, index_pip: 0.0, middle_abd: -7.87, middle_mcp: 51.57, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -10.84, index_mcp: 51.43, index_pip: 0.0, middle_abd: -7.87, middle_mcp: 51.57, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 33.15, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -12.83, index_mcp: 76.43, index_pip: 10.7, middle_abd: -7.87, middle_mcp: 76.57, middle_pip: 5.28, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 58.15, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 101.43, index_pip: 35.7, middle_mcp: 101.57, middle_pip: 30.28}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 58.15, thumb_mcp: 25.0, thumb_ip: 25.0, index_mcp: 101.43, index_pip: 35.7, middle_mcp: 101.57, middle_pip: 30.28, index_abd: -12.83}}
 expected_contacts:
   - {vf: 1, links: [thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal], min: 2, min_digits: 2}
@@ -26,3 +26,6 @@ notes: >-
   squeeze 12 deg past the grasp. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0,
   hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 7 screened rollouts): squeeze 25 deg,
   offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS.
+  Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  index_distal-middle_distal, index_middle-middle_middle into each other, deepest 0.47 mm):
+  index_abd -12.83 -> -10.84 deg.

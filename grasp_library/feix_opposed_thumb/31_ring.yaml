@@ -11,9 +11,9 @@ approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.65, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -59.39, index_mcp: 87.31, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 50.65, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -25.75, index_mcp: 87.31, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 50.65, thumb_cmc: 18.44, thumb_mcp: 13.5, thumb_ip: 2.65, index_abd: -59.39, index_mcp: 112.31, index_pip: 1.63, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 43.44, thumb_mcp: 38.5, thumb_ip: 27.65, index_mcp: 120.0, index_pip: 26.63}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 43.44, thumb_mcp: 38.5, thumb_ip: 27.65, index_mcp: 120.0, index_pip: 26.63, index_abd: -59.39}}
 expected_contacts:
   - {vf: 1, links: [thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
@@ -29,3 +29,6 @@ notes: >-
   touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0 of
   ['index_proximal', 'index_middle', 'index_distal'] touch the object (none; digits none),
   need 1 link(s) on 1 digit(s); disturbance +x: object prim_ring flung away; disturbance -.
+  Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
+  index_proximal-middle_proximal into each other, deepest 0.84 mm): index_abd -59.39 -> -25.75
+  deg.
