@@ -55,9 +55,10 @@ from dexgrasp.hand.names import ACTUATOR_NAMES
 
 __all__ = ["PregraspFix", "clear_pregrasp", "pregrasp_pairs", "DEFAULT_CLEARANCE_MM"]
 
-#: smallest python-fcl gap [mm] kept between non-adjacent links at the pregrasp: two file
-#: precisions' worth above touching (the flat hand keeps 1.67 mm on the built-in hand and
-#: 2.0 mm on the opposed-thumb variant, its closest pair being neighbouring fingers)
+#: smallest python-fcl gap [mm] kept between non-adjacent links at the pregrasp: clear of
+#: touching by far more than the 0.01 deg file rounding moves a link (microns), and below what
+#: the flat hand keeps (1.67 mm on the built-in hand, 2.0 mm on the opposed-thumb variant, its
+#: closest pairs being neighbouring fingers), so straightening can always reach it
 DEFAULT_CLEARANCE_MM = 0.5
 #: pairs cleared at most (each round clears the deepest remaining pair)
 MAX_ROUNDS = 12
