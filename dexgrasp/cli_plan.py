@@ -502,19 +502,20 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, hea
     rows = []
     for f in files:
         text = Path(f).read_text()
+        orig = safe_load(text)
         try:
             new, fit = solve(safe_load(text), dst, hc)
         except ValueError as exc:          # e.g. no thumb and finger to plan a pad grasp for
             raise InputError(f"{f}: {exc}") from None
         row = {"file": f, **to_json(fit)}
         extra = ""
-        if pregrasp and new != safe_load(text):
+        if pregrasp and new != orig:
             new, pfix = clear_pregrasp(new, kin=dst, hc=hc)
             if pfix.before:
                 row["pregrasp"] = pfix.to_dict()
                 extra = f"; pregrasp {_pregrasp_text(pfix)}"
         rows.append(row)
-        write_f = write and new != safe_load(text)    # an unchanged file is not rewritten
+        write_f = write and new != orig    # an unchanged file is not rewritten
         if write_f:
             Path(f).write_text(dump_posture_text(new, (header or _header)(text)))
             load_posture(f)

@@ -52,6 +52,7 @@ import numpy as np
 
 from dexgrasp.grasping.approach import FLEXION, _bisect, _defaults, with_pregrasp
 from dexgrasp.hand.names import ACTUATOR_NAMES
+from dexgrasp.library.posture import digit_of as _digit
 
 __all__ = ["PregraspFix", "clear_pregrasp", "pregrasp_pairs", "DEFAULT_CLEARANCE_MM"]
 
@@ -92,10 +93,6 @@ class PregraspFix(NamedTuple):
                 "clearance_mm": self.clearance_mm, "blocked": list(self.blocked)}
 
 
-def _digit(link: str) -> str:
-    return link.split("_")[0]
-
-
 def _limits_deg(kin) -> dict[str, tuple[float, float]]:
     lo, hi = np.degrees(kin.actuator_limits.lo), np.degrees(kin.actuator_limits.hi)
     return {n: (float(a), float(b)) for n, a, b in zip(ACTUATOR_NAMES, lo, hi, strict=True)}
@@ -127,7 +124,7 @@ class _Pairs:
     def distances(self, deg: dict, pairs=None, cutoff: float = np.inf) -> dict:
         """``{(a, b): signed distance [mm]}`` over ``pairs`` (default all) of shape ``deg``;
         with ``cutoff`` [m] only pairs whose boxes lie within it are guaranteed listed."""
-        fk = self.kin.forward_actuators(np.radians([deg[n] for n in ACTUATOR_NAMES]))
+        fk = self.kin.forward_actuators(self.kin.actuator_vector(deg))
         poses = {n: fk[n] for n in self.hc.links}
         return {(p.link_a, p.link_b): 1e3 * p.distance
                 for p in self.hc.pair_distances(poses, pairs=pairs, cutoff=cutoff)}
