@@ -399,6 +399,17 @@ def test_clear_candidate_is_the_cleared_approach_and_tune_notes_keep_it():
     assert _without_tune_note(notes) == ("Pinch. Approach cleared by `dexgrasp plan approach` "
                                          "(margin 2.5 mm): opened the pregrasp middle x0.27.")
     assert _without_tune_note("Pinch. Tuned by `dexgrasp plan tune` (seed 1): x.") == "Pinch."
+    # sentences after the tune note (another tool's, a user's) stay; a clipped reason's
+    # ellipsis and the decimals inside the note do not end it early
+    notes = ("Tripod. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 6 screened "
+             "rollouts): squeeze 12 deg, offset (0.1, 1.9, 2.4) mm; full-protocol result FAIL: "
+             "disturbance +x: drift 6.5 mm, rot 20.3 deg; object ...; 1 of 2 repeats with the "
+             "palm shifted by N(0, 0.5 mm) per axis pass. Fragile: passes 1 of 4. Pregrasp "
+             "cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm): thumb_cmc 0 -> 6.36 deg. "
+             "`library check`: PASS.")
+    assert _without_tune_note(notes) == (
+        "Tripod. Fragile: passes 1 of 4. Pregrasp cleared by `dexgrasp plan pregrasp` "
+        "(clearance 0.5 mm): thumb_cmc 0 -> 6.36 deg. `library check`: PASS.")
 
 
 def test_tune_notes_cut_long_reasons_at_a_word():

@@ -30,6 +30,7 @@ from dexgrasp.library.posture import library_dir, load_posture
 ROOT = library_dir().parent
 OPP_SPEC = "dexgrasp/hand/data/dexlink_opposed_thumb.yaml"
 OPP = ROOT / "feix_opposed_thumb"
+CROSSED_TRIPOD = Path(__file__).parent / "data" / "tripod_crossed_2026-12-20" / "14_tripod.yaml"
 LIBRARIES = [(ROOT / "feix", None), (ROOT / "daily", None), (OPP, OPP_SPEC),
              (ROOT / "daily_opposed_thumb", OPP_SPEC)]
 
@@ -80,13 +81,13 @@ def test_the_opening_is_as_small_as_the_clearance_allows(opp):
 
 
 def test_three_fingers_crossed_are_cleared_together(opp):
-    """Opposed #14 Tripod's pregrasp until 2026-12-21: index and middle both turned ulnar and
-    curled, the middle 0.7 mm into the straight ring finger. Straightening the middle out of the
-    ring alone puts it into the index, so the pair-by-pair moves cannot clear it; the common
-    straightening does."""
+    """Opposed #14 Tripod as shipped until 2026-12-21 (kept in tests/data; the library's has
+    since been re-planned uncrossed): index and middle both turned ulnar and curled, the middle
+    0.7 mm into the straight ring finger. Straightening the middle out of the ring alone puts
+    it into the index, so the pair-by-pair moves cannot clear it; the common straightening
+    does."""
     kin, hc = opp
-    data = _with_pregrasp(OPP / "14_tripod.yaml", index_abd=-47.47, index_mcp=89.11,
-                          middle_abd=-36.73, middle_mcp=66.2)
+    data = yaml.safe_load(CROSSED_TRIPOD.read_text())
     assert any(d < 0 for *_, d in pregrasp_pairs(data, kin=kin, hc=hc))
     out, fix = clear_pregrasp(data, kin=kin, hc=hc)
     assert fix.blocked == () and pregrasp_pairs(out, kin=kin, hc=hc) == []

@@ -730,9 +730,12 @@ def _clip(text: str, n: int) -> str:
 
 
 def _without_tune_note(notes) -> str:
-    """``notes`` without an earlier ``dexgrasp plan tune`` sentence (other tools' sentences,
-    such as ``dexgrasp plan approach``'s, are kept)."""
-    return re.sub(r"\s*Tuned by `dexgrasp plan tune`.*?(?=\s*Approach cleared by|$)", "",
+    """``notes`` without an earlier ``dexgrasp plan tune`` sentence; every other sentence
+    (``dexgrasp plan approach``'s and ``plan pregrasp``'s, a user's) is kept. The tune sentence
+    ends at the first full stop followed by a new sentence (a capital, a backtick or a
+    parenthesis) or the end: its own numbers and reasons have no full stop followed by a
+    space."""
+    return re.sub(r"\s*Tuned by `dexgrasp plan tune`.*?\.(?=\s+[A-Z`(]|$)", "",
                   " ".join(str(notes or "").split())).strip()
 
 

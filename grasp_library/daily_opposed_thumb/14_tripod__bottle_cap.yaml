@@ -5,23 +5,20 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: bottle_cap
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-85.19, -13.45, -118.36]
+  position_mm: [-85.09, -15.2, -122.89]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 24.95, thumb_mcp: 2.84, thumb_ip: 2.86, index_abd: -47.47, index_mcp: 119.11, index_pip: 1.07, middle_abd: -36.73, middle_mcp: 93.2, middle_pip: 20.16, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 36.95, thumb_mcp: 14.84, thumb_ip: 14.86, index_mcp: 120.0, index_pip: 13.07, middle_mcp: 105.2, middle_pip: 32.16, index_abd: -47.47, middle_abd: -36.73}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.68, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 29.24, thumb_mcp: 7.89, thumb_ip: 0.0, index_abd: -2.91, index_mcp: 78.72, index_pip: 22.08, middle_abd: 2.73, middle_mcp: 93.48, middle_pip: 11.06, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 41.24, thumb_mcp: 19.89, index_mcp: 90.72, index_pip: 34.08, middle_mcp: 105.48, middle_pip: 23.06}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to bottle_cap by `dexgrasp plan
   adapt`: palm moved 0.0 mm along its normal; auto-grasp closing fraction per digit {'thumb':
-  1.0, 'index': 1.2, 'middle': 1.08} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
-  first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70 mm):
-  index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29, middle_mcp
-  66.2 -> 5.94 deg.
+  1.0, 'index': 1.28, 'middle': 1.6} (1 = the template's grasp, 1.8 = never touched); squeeze
+  12 deg past contact.

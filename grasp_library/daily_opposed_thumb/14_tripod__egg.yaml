@@ -5,30 +5,26 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: egg
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-92.19, -13.45, -118.36]
+  position_mm: [-92.09, -15.2, -122.89]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 13.22, thumb_mcp: 11.1, thumb_ip: 0.13, index_abd: -47.47, index_mcp: 90.17, index_pip: 6.82, middle_abd: -36.73, middle_mcp: 72.1, middle_pip: 24.1, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 18.22, thumb_mcp: 16.1, thumb_ip: 5.13, index_mcp: 95.17, index_pip: 11.82, middle_mcp: 77.1, middle_pip: 29.1, index_abd: -47.47, middle_abd: -36.73}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.68, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 16.52, thumb_mcp: 14.2, thumb_ip: 0.0, index_abd: -2.91, index_mcp: 62.98, index_pip: 25.19, middle_abd: 2.73, middle_mcp: 70.31, middle_pip: 14.57, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 21.52, thumb_mcp: 19.2, index_mcp: 67.98, index_pip: 30.19, middle_mcp: 75.31, middle_pip: 19.57}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to egg by `dexgrasp plan
   adapt`: palm moved 7.0 mm along its normal; auto-grasp closing fraction per digit {'thumb':
-  0.76, 'index': 0.52, 'middle': 0.8} (1 = the template's grasp, 1.8 = never touched); squeeze
+  0.68, 'index': 0.88, 'middle': 0.8} (1 = the template's grasp, 1.8 = never touched); squeeze
   12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts): squeeze file deg,
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 6 screened rollouts): squeeze file deg,
   offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
-  thumb_cmc, thumb_mcp, thumb_ip, index_mcp, index_pip, middle_mcp, middle_pip stalled;
-  full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits none),
-  need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal', 'middle_distal'] touch the object
-  (none; digits none), need 2 link(s) on 2 digit(s); disturbance +x: object egg flung away;
-  disturbance -x: object egg flung away .... Pregrasp cleared by `dexgrasp plan pregrasp`
-  (clearance 0.5 mm; the first keyframe put middle_proximal-ring_proximal into each other,
-  deepest 0.70 mm): index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 ->
-  -3.29, middle_mcp 66.2 -> 5.94 deg.
+  thumb_cmc, thumb_mcp, index_mcp, index_pip, middle_mcp, middle_pip stalled; full-protocol
+  result FAIL: disturbance +x: object egg flung away; disturbance -x: drift 64.2 mm, rot 74.2
+  deg; disturbance +y: drift 186.7 mm, rot 165.2 deg; disturbance -y: object egg flung away;
+  disturbance +z: object egg flung away; disturbance -z: drift 119.2 mm, rot 81.5 deg.

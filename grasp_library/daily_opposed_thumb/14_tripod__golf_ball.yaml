@@ -5,27 +5,24 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: golf_ball
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-91.52, -13.45, -118.36]
+  position_mm: [-92.73, -15.0, -120.19]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 17.21, thumb_mcp: 9.02, thumb_ip: 0.06, index_abd: -47.47, index_mcp: 97.51, index_pip: 6.72, middle_abd: -36.73, middle_mcp: 74.2, middle_pip: 25.6, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 22.21, thumb_mcp: 14.02, thumb_ip: 5.06, index_mcp: 102.51, index_pip: 11.72, middle_mcp: 79.2, middle_pip: 30.6, index_abd: -47.47, middle_abd: -36.73}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.68, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 18.51, thumb_mcp: 14.86, thumb_ip: 0.0, index_abd: -2.91, index_mcp: 63.72, index_pip: 27.84, middle_abd: 2.73, middle_mcp: 73.23, middle_pip: 16.11, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 23.51, thumb_mcp: 19.86, index_mcp: 68.72, index_pip: 32.84, middle_mcp: 78.23, middle_pip: 21.11}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to golf_ball by `dexgrasp plan
   adapt`: palm moved 6.3 mm along its normal; auto-grasp closing fraction per digit {'thumb':
-  0.8, 'index': 0.76, 'middle': 0.88} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 3 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
-  thumb_cmc, thumb_mcp, thumb_ip, index_mcp, index_pip, middle_mcp, middle_pip stalled;
-  full-protocol result PASS. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm;
-  the first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70 mm):
-  index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29, middle_mcp
-  66.2 -> 5.94 deg.
+  0.76, 'index': 1.04, 'middle': 1.08} (1 = the template's grasp, 1.8 = never touched);
+  squeeze 12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts): squeeze file deg,
+  offset (-1.3, 0.2, 2.7) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
+  thumb_cmc, thumb_mcp, index_mcp, index_pip, middle_mcp, middle_pip stalled; full-protocol
+  result PASS.

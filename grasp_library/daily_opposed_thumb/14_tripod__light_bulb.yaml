@@ -5,30 +5,29 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: light_bulb
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-104.19, -13.45, -118.36]
+  position_mm: [-115.09, -15.2, -122.89]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 22.97, thumb_mcp: 9.7, thumb_ip: 9.72, index_abd: -47.47, index_mcp: 98.11, index_pip: 8.04, middle_abd: -36.73, middle_mcp: 89.2, middle_pip: 19.2, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 34.97, thumb_mcp: 21.7, thumb_ip: 21.72, index_mcp: 110.11, index_pip: 20.04, middle_mcp: 101.2, middle_pip: 31.2, index_abd: -47.47, middle_abd: -36.73}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 5.35, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 1.81, thumb_mcp: 8.77, thumb_ip: 0.0, index_abd: -2.91, index_mcp: 82.89, index_pip: 31.05, middle_abd: 2.73, middle_mcp: 82.33, middle_pip: 21.99, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 6.81, thumb_mcp: 13.77, index_mcp: 94.89, index_pip: 43.05, middle_mcp: 87.33, middle_pip: 26.99}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to light_bulb by `dexgrasp plan
-  adapt`: palm moved 15.0 mm along its normal, backed off 4 mm to clear the pregrasp;
-  auto-grasp closing fraction per digit {'thumb': 0.6, 'index': 0.04, 'middle': 0.6} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4
-  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
-  thumb_abd +0 deg, index+middle+thumb closed +8 deg further; full-protocol result FAIL: VF1:
-  0 of ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
-  VF2: 0 of ['index_distal', 'middle_distal'] touch the object (none; digits none), need 2
-  link(s) on 2 digit(s); disturbance +x: object light_bulb flung away; disturbance -x: object
-  light_bulb flung .... Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
-  first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70 mm):
-  index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29, middle_mcp
-  66.2 -> 5.94 deg.
+  adapt`: palm moved 15.0 mm along its normal, backed off 15 mm to clear the pregrasp;
+  auto-grasp closing fraction per digit {'thumb': 0.04, 'index': 1.8, 'middle': 1.8} (1 = the
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach cleared by
+  `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest -0.4 mm before, +1.6 mm
+  after): opened the pregrasp thumb x0.62. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
+  seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 6 screened rollouts): squeeze
+  file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, approach
+  cleared, squeeze 5 deg past where thumb_cmc, thumb_mcp, middle_mcp, middle_pip stalled;
+  full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none; digits none),
+  need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal', 'middle_distal'] touch the object
+  (none; digits none), need 2 link(s) on 2 digit(s); disturbance +x: object light_bulb flung
+  away; disturbance -x: object light_bulb flung ....

@@ -5,29 +5,27 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: lipstick
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-85.19, -13.45, -118.36]
+  position_mm: [-82.09, -15.2, -122.89]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -5.53, index_mcp: 10.16, index_pip: 0.0, middle_abd: -1.87, middle_mcp: 1.19, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 17.96, thumb_mcp: 2.04, thumb_ip: 2.06, index_abd: -47.47, index_mcp: 90.11, index_pip: 0.04, middle_abd: -36.73, middle_mcp: 87.2, middle_pip: 15.68, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 29.96, thumb_mcp: 14.04, thumb_ip: 14.06, index_mcp: 102.11, index_pip: 12.04, middle_mcp: 99.2, middle_pip: 27.68, index_abd: -47.47, middle_abd: -36.73}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.68, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 29.02, thumb_mcp: 12.73, thumb_ip: 8.0, index_abd: -2.91, index_mcp: 81.28, index_pip: 18.35, middle_abd: 2.73, middle_mcp: 86.03, middle_pip: 8.55, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 41.02, thumb_mcp: 24.73, index_mcp: 93.28, index_pip: 30.35, middle_mcp: 98.03, middle_pip: 20.55, thumb_ip: 8.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to lipstick by `dexgrasp plan
-  adapt`: palm moved -5.0 mm along its normal, backed off 5 mm to clear the pregrasp;
-  auto-grasp closing fraction per digit {'thumb': 0.72, 'index': 0.04, 'middle': 0.84} (1 =
-  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Approach cleared by
-  `dexgrasp plan approach` (margin 1.6 mm, palm 0.5 mm; closest +0.7 mm before, +1.6 mm
-  after): opened the pregrasp index x0.98. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
-  seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts): squeeze
-  file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, approach
-  cleared; full-protocol result FAIL: VF2: 1 of ['index_distal', 'middle_distal'] touch the
-  object (middle_distal; digits middle), need 2 link(s) on 2 digit(s). Pregrasp cleared by
-  `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
-  middle_proximal-ring_proximal into each other, deepest 0.70 mm): index_abd -47.47 -> -5.53,
-  index_mcp 87.13 -> 10.16, middle_abd -36.73 -> -1.87, middle_mcp 66.2 -> 1.19 deg.
+  adapt`: palm moved -5.0 mm along its normal, backed off 2 mm to clear the pregrasp;
+  auto-grasp closing fraction per digit {'thumb': 0.6, 'index': 0.6, 'middle': 0.08} (1 = the
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
+  tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 6
+  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
+  thumb_abd +0 deg, index+middle+thumb closed +8 deg further; full-protocol result FAIL: VF1:
+  0 of ['thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s);
+  VF2: 0 of ['index_distal', 'middle_distal'] touch the object (none; digits none), need 2
+  link(s) on 2 digit(s); disturbance +x: object lipstick flung away; disturbance -x: object
+  lipstick flung away ....

@@ -5,27 +5,24 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: ping_pong_ball
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-90.19, -13.45, -118.36]
+  position_mm: [-90.09, -15.2, -122.89]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -6.0, index_mcp: 11.27, index_pip: 0.0, middle_abd: -3.29, middle_mcp: 5.94, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 41.08, thumb_cmc: 18.53, thumb_mcp: 9.14, thumb_ip: 0.01, index_abd: -47.47, index_mcp: 99.69, index_pip: 6.21, middle_abd: -36.73, middle_mcp: 74.01, middle_pip: 26.52, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 23.53, thumb_mcp: 14.14, thumb_ip: 5.01, index_mcp: 104.69, index_pip: 11.21, middle_mcp: 79.01, middle_pip: 31.52, index_abd: -47.47, middle_abd: -36.73}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.68, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 19.42, thumb_mcp: 15.21, thumb_ip: 0.0, index_abd: -2.91, index_mcp: 63.85, index_pip: 28.72, middle_abd: 2.73, middle_mcp: 74.29, middle_pip: 15.99, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 24.42, thumb_mcp: 20.21, index_mcp: 68.85, index_pip: 33.72, middle_mcp: 79.29, middle_pip: 20.99}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
   Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to ping_pong_ball by `dexgrasp
   plan adapt`: palm moved 5.0 mm along its normal; auto-grasp closing fraction per digit
-  {'thumb': 0.84, 'index': 0.8, 'middle': 0.92} (1 = the template's grasp, 1.8 = never
+  {'thumb': 0.8, 'index': 1.08, 'middle': 1.12} (1 = the template's grasp, 1.8 = never
   touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp,
   seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 3 screened rollouts): squeeze
   file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg
-  past where thumb_cmc, thumb_mcp, thumb_ip, index_mcp, index_pip, middle_mcp, middle_pip
-  stalled; full-protocol result PASS. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance
-  0.5 mm; the first keyframe put middle_proximal-ring_proximal into each other, deepest 0.70
-  mm): index_abd -47.47 -> -6, index_mcp 89.11 -> 11.27, middle_abd -36.73 -> -3.29,
-  middle_mcp 66.2 -> 5.94 deg.
+  past where thumb_cmc, thumb_mcp, index_mcp, index_pip, middle_mcp, middle_pip stalled;
+  full-protocol result PASS.

@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 5, thumb_cmc: 70, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 69, index_mcp: 91.5, index_pip: 78.1, middle_mcp: 91.5, middle_pip: 78.1, ring_mcp: 62.5, ring_pip: 78.6, little_mcp: 41.3, little_pip: 75.7}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 57.0, thumb_mcp: 12.0, thumb_ip: 12.0, index_mcp: 103.5, index_pip: 89.02, middle_mcp: 103.5, middle_pip: 89.02, ring_mcp: 74.5, ring_pip: 89.02, little_mcp: 53.3, little_pip: 87.7}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_cmc: 60.26, index_mcp: 95.69, index_pip: 85.81, middle_mcp: 87.6, middle_pip: 77.8, ring_mcp: 59.24, ring_pip: 78.22, little_mcp: 38.8, little_pip: 75.12}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 50.26, thumb_mcp: 12.0, thumb_ip: 12.0, index_mcp: 105.69, index_pip: 89.02, middle_mcp: 97.6, middle_pip: 87.8, ring_mcp: 69.24, ring_pip: 88.22, little_mcp: 48.8, little_pip: 85.12}}
 expected_contacts:
   - {vf: 1, links: [palm], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -23,5 +23,7 @@ notes: >-
   wrapping around it. Kinematic search: links within 1 mm of the object at the grasp keyframe:
   index_distal, index_proximal, little_distal, little_proximal, middle_distal,
   middle_proximal, palm, ring_distal, ring_proximal, thumb_distal. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 2 screened rollouts): squeeze 12 deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS.
+  tune` (protocol dexgrasp, seed 1, 4 screened rollouts): squeeze file deg, offset (0.0, 0.0,
+  0.0) mm, finger abduction x1, thumb_abd +0 deg, index closed +8 deg further, squeeze 10 deg
+  past where thumb_cmc, index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip,
+  little_mcp, little_pip stalled; full-protocol result PASS.

@@ -12,8 +12,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 120, index_pip: 88.5, middle_mcp: 120, middle_pip: 88.5, ring_mcp: 112, ring_pip: 89, little_mcp: 72.1, little_pip: 89, thumb_abd: -48.0, thumb_cmc: 50.46, thumb_mcp: 40.33, thumb_ip: 80.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -8.0, thumb_cmc: 10.46, thumb_mcp: 80.33, thumb_ip: 40.0, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 120.0, ring_pip: 89.02, little_mcp: 112.1, little_pip: 89.02}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 120, index_pip: 87.52, middle_mcp: 120, middle_pip: 87.52, ring_mcp: 89.17, ring_pip: 89, little_mcp: 58.92, little_pip: 87.12, thumb_abd: -59.06, thumb_cmc: 53.92, thumb_mcp: 76.62, thumb_ip: 53.44}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -49.06, thumb_cmc: 43.92, thumb_mcp: 86.62, thumb_ip: 43.44, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 99.17, ring_pip: 89.02, little_mcp: 68.92, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -24,11 +24,12 @@ notes: >-
   middle middle phalanges; the search did not find a thumb contact, to be tuned. Ported from
   grasp_library/feix by `dexgrasp plan thumb` (the thumb's four actuators re-solved for this
   hand so its pad lands where the built-in thumb put it: worst keyframe pad error 31 mm, pad
-  normal 45.3 deg, thumb penetration 0.9 mm; the fingers, palm pose and object kept). Tuned by
-  `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 10 screened rollouts): squeeze 40 deg, offset
-  (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +12 deg; full-protocol result PASS.
+  normal 45.3 deg, thumb penetration 0.9 mm; the fingers, palm pose and object kept).
   `dexgrasp library check --spec` (protocol dexgrasp): PASS, drift 1.9 mm, rotation 5.6 deg,
   epsilon 0.314. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first
   keyframe put palm-thumb_proximal into each other, deepest 3.98 mm): thumb_abd -48 -> -56.94
-  deg.
+  deg. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 2 screened rollouts): squeeze file deg,
+  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where
+  thumb_abd, thumb_cmc, thumb_mcp, thumb_ip, index_pip, middle_pip, ring_mcp, little_mcp,
+  little_pip stalled; full-protocol result PASS.
