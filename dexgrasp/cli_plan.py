@@ -3,6 +3,7 @@ new object). See :mod:`dexgrasp.grasping.plan`."""
 
 from __future__ import annotations
 
+import copy
 import json
 
 import click
@@ -503,8 +504,8 @@ def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, hea
     for f in files:
         text = Path(f).read_text()
         orig = safe_load(text)
-        try:
-            new, fit = solve(safe_load(text), dst, hc)
+        try:                               # the solver gets its own copy to change
+            new, fit = solve(copy.deepcopy(orig), dst, hc)
         except ValueError as exc:          # e.g. no thumb and finger to plan a pad grasp for
             raise InputError(f"{f}: {exc}") from None
         row = {"file": f, **to_json(fit)}
