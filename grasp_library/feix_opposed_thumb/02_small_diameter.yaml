@@ -13,7 +13,7 @@ approach:
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
   - {stage: grasp, duration_s: 1.0, actuators_deg: {index_mcp: 120, index_pip: 87.52, middle_mcp: 120, middle_pip: 87.52, ring_mcp: 89.17, ring_pip: 89, little_mcp: 58.92, little_pip: 87.12, thumb_abd: -59.06, thumb_cmc: 53.92, thumb_mcp: 76.62, thumb_ip: 53.44}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -49.06, thumb_cmc: 43.92, thumb_mcp: 86.62, thumb_ip: 43.44, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 99.17, ring_pip: 89.02, little_mcp: 68.92, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: -34.06, thumb_cmc: 28.92, thumb_mcp: 100.0, thumb_ip: 28.44, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 114.17, ring_pip: 89.02, little_mcp: 83.92, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
@@ -29,7 +29,11 @@ notes: >-
   epsilon 0.314. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first
   keyframe put palm-thumb_proximal into each other, deepest 3.98 mm): thumb_abd -48 -> -56.94
   deg. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 2 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where
-  thumb_abd, thumb_cmc, thumb_mcp, thumb_ip, index_pip, middle_pip, ring_mcp, little_mcp,
-  little_pip stalled; full-protocol result PASS.
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 5 screened rollouts): squeeze 25 deg, offset
+  (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg; full-protocol result PASS; 2 of 2
+  repeats with the palm shifted by N(0, 0.5 mm) per axis pass.
+  Re-tuned on 2026-12-21 with `--robust 2` on an AVX-512 host, where the file before (squeeze
+  10 deg past the stall) lost the index at its own pose; the same squeeze-25 candidate had been
+  found on the AVX2 host that morning. On both hosts it passes its own pose and the second of
+  the two palm-shifted repeats of experiments/feix_robustness_opposed_thumb.yaml and loses the
+  first (a VF2 finger off): fragile, 3 of its 4 palm shifts pass.
