@@ -154,6 +154,19 @@ objects:
     source_kind: derived
     feix: [11, 26]
 
+  - name: prim_sphere_50
+    category: taxonomy_primitive
+    shape: sphere
+    dimensions: {diameter_mm: 50.0}
+    mass_g: 24.3
+    material: PLA (3D print)
+    friction: 0.4
+    density_g_cm3: 1.24
+    fill_fraction: 0.30
+    source: "Feix taxonomy test object (precision sphere with four fingertips, ~50 mm: four 17 mm fingertips fit side by side on half its circumference, 78.5 mm, where the 40 mm sphere's 62.8 mm leaves no room); 3D-printed; mass = volume x PLA density x fill"
+    source_kind: derived
+    feix: [13]
+
   - name: prim_sphere_40
     category: taxonomy_primitive
     shape: sphere

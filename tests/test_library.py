@@ -337,7 +337,9 @@ def test_opposed_thumb_library_holds_feix_types_that_validate():
     """grasp_library/feix_opposed_thumb: files named and attributed like their grasp_library/
     feix counterparts (same type and expected contacts, and the same object unless the notes
     say why not: "The object is the ..., not the built-in library's ..."), valid by the same
-    schema; most keep the object, so the two experiments compare type by type."""
+    schema; most keep the object, so the two experiments compare type by type (five do not:
+    #12 and #13 on a larger disc and sphere, which four fingertips side by side can reach,
+    #24, #26 and #27 on other spheres)."""
     import yaml
     assert OPPOSED_FILES
     same_object = 0
@@ -352,7 +354,7 @@ def test_opposed_thumb_library_holds_feix_types_that_validate():
             notes = " ".join(mine["notes"].split())
             assert "not the built-in library's" in notes, (p.name, mine["object"])
         assert p.read_text().splitlines()[0] == SCHEMA_COMMENT, p.name
-    assert same_object >= 29
+    assert same_object >= 28
 
 
 def test_opposed_thumb_library_covers_the_whole_taxonomy():
