@@ -30,8 +30,8 @@ NAMES = list(CATALOG)
 BBOX_TOL_M = 1e-3
 PRIMITIVES = ["prim_cylinder_large", "prim_cylinder_medium", "prim_cylinder_small",
               "prim_cylinder_adducted", "prim_tool_handle", "prim_sphere_70", "prim_sphere_50",
-              "prim_sphere_40", "prim_sphere_20", "prim_disc_70", "prim_disc_40", "prim_card", "prim_ring",
-              "prim_rod_pen", "prim_cube_25", "prim_plate", "prim_scissors_large",
+              "prim_sphere_40", "prim_sphere_20", "prim_disc_70", "prim_disc_40", "prim_card",
+              "prim_ring", "prim_rod_pen", "prim_cube_25", "prim_plate", "prim_scissors_large",
               "prim_scissors_small", "prim_stick", "prim_bead_6", "prim_hook_bar"]
 
 
