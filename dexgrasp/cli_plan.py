@@ -292,6 +292,41 @@ def _number_list(text: str, option: str) -> tuple[float, ...]:
     return out
 
 
+@plan_group.command("squeeze")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="Hand description (default: the built-in hand).")
+@click.option("--depth-mm", type=click.FloatRange(0.1, 20.0), default=4.0, show_default=True,
+              help="How far each contact point is driven into the object along its inward "
+                   "normal past the grasp keyframe [mm].")
+@click.option("--max-gap-mm", type=click.FloatRange(0.0, 20.0), default=3.0,
+              show_default=True,
+              help="A contact digit takes part when its nearest listed link is this close to "
+                   "the object at the grasp keyframe [mm].")
+@click.option("--write", is_flag=True, help="Write the re-solved squeeze into each file.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, write, as_json):
+    """Re-solve the squeeze of POSTURE_FILE... along the contact normals: each contact
+    digit's contact point at the grasp keyframe moves DEPTH into the object along the
+    object's inward normal there (least squares over the digit's actuators, the thumb's
+    abduction servo included; kinematic, python-fcl), as DexGraspBench and BODex build their
+    squeeze, instead of every flexion actuator closing by the same angle. The other keyframes
+    are kept. Reports per digit the link, its gap [mm], the actuator steps [deg], how far the
+    step moves the point along the normal [mm] and its direction error [deg]. Judge the
+    result with `dexgrasp library check`. See dexgrasp.grasping.squeeze."""
+    from dexgrasp.grasping.squeeze import normal_squeeze
+    _resolve_files(files, dst_spec, write, as_json,
+                   lambda data, dst, hc: normal_squeeze(data, dst, hc, depth_mm=depth_mm,
+                                                        max_gap_mm=max_gap_mm),
+                   lambda rows: {"digits": [r._asdict() for r in rows]},
+                   lambda rows: "; ".join(
+                       f"{r.digit} {r.link} gap {r.gap_mm:g} mm: {r.depth_mm:g} mm along the "
+                       f"normal ({r.direction_err_deg:g} deg off)"
+                       + (f", clipped {', '.join(r.clipped)}" if r.clipped else "")
+                       for r in rows),
+                   pregrasp=False)
+
+
 @plan_group.command("wrap")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option("--spec", "dst_spec", type=click.Path(dir_okay=False, exists=True), default=None,
