@@ -302,7 +302,7 @@ def _number_list(text: str, option: str) -> tuple[float, ...]:
 @click.option("--max-gap-mm", type=click.FloatRange(0.0, 20.0), default=3.0,
               show_default=True,
               help="A contact digit takes part when its nearest listed link is this close to "
-                   "the object at the grasp keyframe [mm].")
+                   "the object's surface at the grasp keyframe, outside or inside [mm].")
 @click.option("--write", is_flag=True, help="Write the re-solved squeeze into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
 def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, write, as_json):

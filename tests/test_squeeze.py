@@ -116,6 +116,15 @@ def test_a_hand_away_from_the_object_has_nothing_to_squeeze(kin):
         normal_squeeze(data, kin, depth_mm=2.0)
 
 
+def test_a_grasp_keyframe_deep_inside_the_object_is_not_a_contact(kin):
+    """The opposed #32 Ventral's grasp keyframe drives the thumb 13 mm and the index 36 mm
+    into the stick (its targets lie past the contact; the physics stalls them): no digit is at
+    a contact there, so there is no normal to squeeze along."""
+    data = yaml.safe_load((PRISM.parent / "32_ventral.yaml").read_text())
+    with pytest.raises(ValueError, match="outside or inside"):
+        normal_squeeze(data, kin, depth_mm=2.0)
+
+
 def test_cli_writes_the_squeeze_and_exits_2_for_a_hand_away_from_it(tmp_path, capsys):
     f = tmp_path / PRISM.name
     f.write_text(PRISM.read_text())

@@ -12,8 +12,11 @@ is moved a set depth along the object's inward normal and the joint targets solv
 :func:`normal_squeeze` does that at the posture's grasp keyframe, kinematically (python-fcl):
 
 1. Per contact digit (a digit that an expected-contact group lists), the link among that
-   digit's listed links nearest the object; the digit takes part if it is within
-   ``max_gap_mm`` of it. Its contact point is the nearest point of the object to that link
+   digit's listed links nearest the object; the digit takes part if that link is within
+   ``max_gap_mm`` of the surface, outside or inside (a grasp keyframe that drives a link
+   deeper into the object, as tuned files that squeeze past the stall do, is not at a
+   contact, and the nearest point of a deep overlap is no contact point). Its contact point
+   is the nearest point of the object to that link
    (:meth:`dexgrasp.grasping.wrap._Object.witness`), held fixed in the link's frame, and its
    direction the object's inward unit normal there.
 2. The point's forward-difference Jacobian in the digit's actuators (its flexion actuators,
@@ -113,7 +116,7 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
     for d, links in per_digit.items():
         gaps = {ln: obj.distance(ln, T_op @ P[ln]) for ln in links}
         ln = min(gaps, key=gaps.get)
-        if gaps[ln] > max_gap_mm * 1e-3:
+        if abs(gaps[ln]) > max_gap_mm * 1e-3:
             continue
         q_obj, n_obj = obj.witness(ln, T_op @ P[ln])
         T = P[ln]
@@ -140,8 +143,9 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
                                  round(err, 1), round(float(move @ n) * 1e3, 2),
                                  tuple(clipped)))
     if not rows:
-        raise ValueError(f"no contact digit within {max_gap_mm:g} mm of the object at the "
-                         "grasp keyframe (nothing to squeeze along a normal)")
+        raise ValueError(f"no contact digit within {max_gap_mm:g} mm of the object's surface "
+                         "at the grasp keyframe, outside or inside it (nothing to squeeze "
+                         "along a normal)")
     out["keyframes"][si]["actuators_deg"] = vals
     how = "; ".join(f"{r.digit} ({r.link}, gap {r.gap_mm:g} mm): "
                     + ", ".join(f"{k} {v:+g}" for k, v in r.steps_deg.items())
