@@ -311,9 +311,10 @@ def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, write, as_json):
     object's inward normal there (least squares over the digit's actuators, the thumb's
     abduction servo included; kinematic, python-fcl), as DexGraspBench and BODex build their
     squeeze, instead of every flexion actuator closing by the same angle. The other keyframes
-    are kept. Reports per digit the link, its gap [mm], the actuator steps [deg], how far the
-    step moves the point along the normal [mm] and its direction error [deg]. Judge the
-    result with `dexgrasp library check`. See dexgrasp.grasping.squeeze."""
+    are kept. Reports per digit the link, its gap [mm], how far the step moves the point
+    along the normal [mm], its direction error [deg] and the actuators whose limits bounded
+    the step (the steps [deg] in --json and in the file's notes). Judge the result with
+    `dexgrasp library check`. See dexgrasp.grasping.squeeze."""
     from dexgrasp.grasping.squeeze import normal_squeeze
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: normal_squeeze(data, dst, hc, depth_mm=depth_mm,
@@ -322,7 +323,8 @@ def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, write, as_json):
                    lambda rows: "; ".join(
                        f"{r.digit} {r.link} gap {r.gap_mm:g} mm: {r.depth_mm:g} mm along the "
                        f"normal ({r.direction_err_deg:g} deg off)"
-                       + (f", clipped {', '.join(r.clipped)}" if r.clipped else "")
+                       + (f", bounded by the limits of {', '.join(r.clipped)}"
+                          if r.clipped else "")
                        for r in rows),
                    pregrasp=False)
 

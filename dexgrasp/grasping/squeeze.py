@@ -150,7 +150,8 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
     how = "; ".join(f"{r.digit} ({r.link}, gap {r.gap_mm:g} mm): "
                     + ", ".join(f"{k} {v:+g}" for k, v in r.steps_deg.items())
                     + f" deg, {r.depth_mm:g} mm along the normal"
-                    + (f", clipped {', '.join(r.clipped)}" if r.clipped else "")
+                    + (f", bounded by the limits of {', '.join(r.clipped)}"
+                       if r.clipped else "")
                     for r in rows)
     note = (f"Squeeze re-solved by `dexgrasp plan squeeze --depth-mm {depth_mm:g}` "
             f"(each contact point {depth_mm:g} mm along the object's inward normal past the "
