@@ -63,12 +63,6 @@ class DigitSqueeze(NamedTuple):
     clipped: tuple
 
 
-def _digit_actuators(digit: str) -> tuple[str, ...]:
-    from dexgrasp.grasping.thumb import _FLEXION
-    return (("thumb_abd",) + tuple(_FLEXION["thumb"]) if digit == "thumb"
-            else tuple(_FLEXION[digit]))
-
-
 def _bounded_step(J, target, names, start_deg, lim) -> tuple[np.ndarray, list[str]]:
     """The actuator step [rad] whose linearised motion ``J @ step`` comes nearest ``target``
     [m] with every actuator within its limits [deg] (bounded least squares,
@@ -93,7 +87,7 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
     moves ``depth_mm`` into the object along its inward normal (module docstring). Returns
     ``(new data, [DigitSqueeze, ...])``; raises ValueError when the posture has no squeeze
     keyframe or no contact digit lies within ``max_gap_mm`` of the object."""
-    from dexgrasp.grasping.thumb import _point_jacobian, _setup
+    from dexgrasp.grasping.thumb import _FLEXION, THUMB_ACTS, _point_jacobian, _setup
     from dexgrasp.grasping.wrap import _Object
     if not depth_mm > 0:
         raise ValueError(f"depth_mm must be > 0, got {depth_mm}")
@@ -101,7 +95,7 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
     if si <= gi:
         raise ValueError("the posture needs a grasp keyframe followed by a squeeze keyframe")
     obj = _Object(data["object"], hc)
-    R_po = T_op[:3, :3].T
+    T_po = np.linalg.inv(T_op)
     A = np.radians([eff[gi][n] for n in ACTUATOR_NAMES])
     P = kin.forward_actuators(A)
     per_digit: dict[str, list[str]] = {}
@@ -120,12 +114,11 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
             continue
         q_obj, n_obj = obj.witness(ln, T_op @ P[ln])
         T = P[ln]
-        q_palm = np.linalg.inv(T_op) @ np.r_[q_obj, 1.0]
-        p_link = (np.linalg.inv(T) @ q_palm)[:3]
-        names = _digit_actuators(d)
+        p_link = (np.linalg.inv(T) @ T_po @ np.r_[q_obj, 1.0])[:3]
+        names = THUMB_ACTS if d == "thumb" else _FLEXION[d]   # the thumb's abduction too
         cols = [ACTUATOR_NAMES.index(n) for n in names]
         _p0, J, _R = _point_jacobian(kin, A, ln, p_link, cols)
-        n = R_po @ np.asarray(n_obj, float)
+        n = T_po[:3, :3] @ np.asarray(n_obj, float)
         n /= np.linalg.norm(n)
         applied, clipped = _bounded_step(J, n * depth_mm * 1e-3, names,
                                          [eff[gi][nm] for nm in names], lim)
