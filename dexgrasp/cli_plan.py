@@ -99,8 +99,15 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, rob
 @click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to fit and tune for (default: the built-in hand); use "
                    "with a --library written for it.")
-def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec):
-    """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning)."""
+@click.option("--pad/--no-pad", "pad", default=None,
+              help="Re-plan the grasp with the pad planner (`plan pad`) and keep it when it "
+                   "is collision-free with every pad within 3 mm of the object. Default: for "
+                   "pad-opposition types only.")
+def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad):
+    """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning). The
+    template's palm pose is moved to the object's size and each contact digit closes along
+    the template's path until it touches; a pad-opposition type is then re-planned by the
+    pad planner (see --pad). See dexgrasp.grasping.adapt."""
     from dexgrasp.grasping.adapt import write_adapted
     from dexgrasp.library.posture import find_posture, load_posture
     from dexgrasp.objects.catalog import load_catalog
@@ -108,7 +115,8 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec):
         from dexgrasp.errors import UnknownNameError
         raise UnknownNameError("object", obj, list(load_catalog()))
     tpl = find_posture(int(feix_type) if str(feix_type).isdigit() else feix_type, library)
-    path = write_adapted(tpl.path, obj, out_dir, kin=_kin(spec) if spec else None)
+    path = write_adapted(tpl.path, obj, out_dir, kin=_kin(spec) if spec else None, pad=pad,
+                         seed=seed)
     load_posture(path)
     click.echo(f"wrote {path}")
     if tune:
@@ -138,10 +146,26 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec):
 @click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to fit and tune for (default: the built-in hand); use "
                    "with a --library written for it.")
-def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, log_path, spec):
+@click.option("--pad/--no-pad", "pad", default=None,
+              help="Re-plan the grasp with the pad planner (`plan pad`) and keep it when it "
+                   "is collision-free with every pad within 3 mm of the object. Default: for "
+                   "pad-opposition types only.")
+@click.option("--search", is_flag=True,
+              help="Judge each object's adapted posture by the full protocol and, where it "
+                   "fails, adapt the object's next listed type (among those that passed in "
+                   "--prefer-passing), keeping the first that passes (each candidate tuned "
+                   "first with --tune).")
+@click.option("--protocol", default="dexgrasp", show_default=True,
+              type=_PROTOCOLS, help="Validation protocol of --search.")
+@click.option("--json", "as_json", is_flag=True, help="With --search: machine-readable output.")
+def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, log_path, spec,
+               pad, search, protocol, as_json):
     """Build the daily-object library: every daily object of objects/catalog.yaml with the
     first Feix type its entry lists (or, with --prefer-passing, the first that passed),
-    adapted from the grasp library and tuned."""
+    adapted from the grasp library and tuned. With --search the types are tried in the
+    catalog's order until one holds the object (see --search); it reports per object the
+    types tried, pass or fail, drift [mm] and the type kept, and exits 1 if an object has
+    no passing type."""
     from pathlib import Path
 
     from dexgrasp.grasping.adapt import daily_assignments, write_adapted
@@ -153,13 +177,18 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
         ids = {int(r["trial_id"][:2]) for r in read_trials(Path(feix_run) / "trials.jsonl")
                if r.get("passed") and r["trial_id"][:2].isdigit()}
         click.echo(f"types that passed in {feix_run}: {sorted(ids)}", err=True)
+    if search:
+        _daily_search(out_dir, library, only, tune, budget, seed, workers, ids, spec, pad,
+                      protocol, as_json)
+        return
     pairs = [(o, i) for o, i in daily_assignments(ids) if not only or o in only]
     paths = []
     kin = _kin(spec) if spec else None
     for o, i in pairs:
         for old in Path(out_dir).glob(f"*__{o}.yaml"):   # the object's earlier posture
             old.unlink()
-        paths.append(write_adapted(find_posture(i, library).path, o, out_dir, kin=kin))
+        paths.append(write_adapted(find_posture(i, library).path, o, out_dir, kin=kin, pad=pad,
+                                   seed=seed))
         click.echo(f"wrote {paths[-1]}", err=True)
     if not tune:
         return
@@ -171,6 +200,56 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
     for r in results:
         click.echo(f"{'PASS' if r.passed else 'FAIL'}  {Path(r.file).name}  {r.best.label()}")
     click.echo(f"{n}/{len(results)} pass after tuning")
+
+
+def _daily_search(out_dir, library, only, tune, budget, seed, workers, ids, spec, pad,
+                  protocol, as_json):
+    """``plan daily --search``: :func:`dexgrasp.grasping.adapt.search_daily_types` per
+    object, ``workers`` objects at a time."""
+    from dexgrasp.errors import UnknownNameError
+    from dexgrasp.grasping.adapt import search_daily_types
+    from dexgrasp.objects.catalog import load_catalog
+    cat = load_catalog()
+    daily = [n for n, s in cat.items() if s.category == "daily" and s.feix]
+    for o in only:
+        if o not in daily:
+            raise UnknownNameError("daily object", o, daily)
+    jobs = []
+    for o in daily:
+        if only and o not in only:
+            continue
+        types = [i for i in cat[o].feix if ids is None or i in ids] or list(cat[o].feix)[:1]
+        jobs.append((o, types))
+    kw = {"library": library, "spec": spec, "protocol": protocol, "seed": seed, "pad": pad,
+          "tune": tune, "budget": budget}
+    def line(r) -> str:
+        tried = ", ".join(f"#{t['feix_id']} {'PASS' if t['passed'] else 'FAIL'}"
+                          + (f" (drift {t['drift_mm']:.1f} mm)"
+                             if t["drift_mm"] is not None else "") for t in r["tried"])
+        return f"{'PASS' if r['passed'] else 'FAIL'}  {r['object']}: {tried}; kept {r['kept']}"
+
+    if workers <= 1 or len(jobs) <= 1:
+        rows = []
+        for o, t in jobs:
+            rows.append(search_daily_types(o, t, out_dir, **kw))
+            click.echo(line(rows[-1]), err=True)      # progress; each file is written already
+    else:
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+        with ProcessPoolExecutor(max_workers=workers) as ex:
+            futs = {ex.submit(search_daily_types, o, t, out_dir, **kw): o for o, t in jobs}
+            done = {}
+            for f in as_completed(futs):
+                done[futs[f]] = f.result()
+                click.echo(line(done[futs[f]]), err=True)
+            rows = [done[o] for o, _ in jobs]
+    if as_json:
+        click.echo(json.dumps(rows, indent=2))
+    else:
+        for r in rows:
+            click.echo(line(r))
+        click.echo(f"{sum(r['passed'] for r in rows)}/{len(rows)} objects held")
+    if not all(r["passed"] for r in rows):
+        raise click.exceptions.Exit(1)
 
 
 @plan_group.command("thumb")

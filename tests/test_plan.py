@@ -264,6 +264,63 @@ def test_adapting_for_another_hand_closes_its_digits_onto_the_object(tmp_path):
     assert set(closed) <= set(_DIGIT_ACTS)
 
 
+def _stub_pad_planner(monkeypatch, fit_kw, calls):
+    """``synthesize_pad_grasp`` replaced by a stub returning a marked copy and a PadFit."""
+    import dexgrasp.grasping.thumb as thumb
+
+    def stub(data, kin, hc=None, *, seed=0, **kw):
+        calls.append(seed)
+        new = dict(data, notes="PLANNED", hand_pose={"position_mm": [1.0, 2.0, 3.0],
+                                                     "rpy_deg": [0.0, 0.0, 0.0]})
+        return new, thumb.PadFit(("thumb", "index"), **fit_kw)
+    monkeypatch.setattr(thumb, "synthesize_pad_grasp", stub)
+
+
+PINCH = LIB / "09_palmar_pinch.yaml"
+
+
+@pytest.mark.parametrize("fit_kw, used", [
+    ({"distance_mm": (1.0, 1.2), "normal_deg": (10, 20), "penetration_mm": 0.0}, True),
+    ({"distance_mm": (1.0, 1.2), "normal_deg": (10, 20), "penetration_mm": 1.5}, False),
+    ({"distance_mm": (1.0, 3.5), "normal_deg": (10, 20), "penetration_mm": 0.0}, False),
+], ids=["clear_and_on", "penetrating", "pad_off"])
+def test_adapt_replans_pad_types_only_with_a_clear_pad_fit(monkeypatch, fit_kw, used):
+    """Step 4 of dexgrasp.grasping.adapt: a pad-opposition type's adapted grasp is the pad
+    planner's when no link penetrates more than 1 mm and every pad is within 3 mm of the
+    surface; otherwise the template-path fit is kept and its notes say why."""
+    from dexgrasp.grasping.adapt import PAD_MAX_DISTANCE_MM, PAD_MAX_PENETRATION_MM
+    calls = []
+    _stub_pad_planner(monkeypatch, fit_kw, calls)
+    assert load_posture(PINCH).feix.opposition == "pad"
+    data = adapt_posture(PINCH, "credit_card", seed=7)
+    assert calls == [7]
+    kept = ((fit_kw["penetration_mm"] <= PAD_MAX_PENETRATION_MM)
+            and max(fit_kw["distance_mm"]) <= PAD_MAX_DISTANCE_MM)
+    assert kept is used
+    if used:
+        assert data["hand_pose"]["position_mm"] == [1.0, 2.0, 3.0]
+        assert data["notes"].endswith("Pad planner: PLANNED")
+        assert "never touched" in data["notes"] or "closing fraction" in data["notes"]
+    else:
+        assert data["hand_pose"]["position_mm"] != [1.0, 2.0, 3.0]
+        assert "pad planner's grasp (seed 7) was not used" in data["notes"]
+
+
+def test_adapt_leaves_power_types_and_no_pad_to_the_template_path(monkeypatch):
+    """The pad step runs for pad-opposition types by default, never for a palm type unless
+    asked, and not at all with ``pad=False`` (the result is then the template-path fit)."""
+    calls = []
+    _stub_pad_planner(monkeypatch, {"distance_mm": (1.0, 1.0), "normal_deg": (0, 0),
+                                    "penetration_mm": 0.0}, calls)
+    assert load_posture(LARGE).feix.opposition == "palm"
+    adapt_posture(LARGE, "soda_can")
+    assert calls == []
+    plain = adapt_posture(PINCH, "credit_card", pad=False)
+    assert calls == [] and "pad planner" not in plain["notes"]
+    adapt_posture(LARGE, "soda_can", pad=True)
+    assert calls == [0]
+
+
 def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
     """A posture that passes as it is ends the search at its first rollout and is not
     rewritten (one full-protocol rollout, ~20 s; #9 passes the ``lenient`` protocol)."""
@@ -600,3 +657,94 @@ def test_spread_turns_colliding_neighbours_apart_in_every_keyframe(tmp_path):
     # a passing result names no pairs
     assert _colliding_neighbours(SimpleNamespace(results={Candidate(): PostureResult(
         "f", 14, "o", "dexgrasp")}), Candidate()) == ()
+
+
+@pytest.mark.slow
+def test_adapting_a_pinch_to_a_card_on_the_opposed_thumb_holds_it(tmp_path):
+    """End to end (about 2 min): `plan adapt credit_card --type 9` on the opposed-thumb
+    variant. The template-path fit never touches the card (both digits' closing fraction
+    1.8); the pad step re-plans it, and the result passes the default protocol without
+    tuning (drift 2.9 mm on the AVX-512 host, 2026-12-21)."""
+    from dexgrasp.cli import main
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.check import check_posture
+    root = Path(__file__).resolve().parents[1]
+    spec = root / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml"
+    assert main(["plan", "adapt", "credit_card", "--type", "9", "--library",
+                 str(root / "grasp_library" / "feix_opposed_thumb"), "--spec", str(spec),
+                 "--out-dir", str(tmp_path), "--no-tune"]) == 0
+    path = tmp_path / "09_palmar_pinch__credit_card.yaml"
+    notes = yaml.safe_load(path.read_text())["notes"]
+    assert "re-planned by the pad planner" in notes and "'index': 1.8" in notes
+    res = check_posture(load_posture(path), "dexgrasp",
+                        kin=kinematics_from_config({"hand": {"spec": str(spec)}}))
+    assert res.passed, res.reasons
+
+
+def _stub_search(monkeypatch, passing):
+    """``search_daily_types`` with adapting, loading and checking stubbed: type N "passes"
+    when N is in ``passing``; each candidate file holds its type id."""
+    from types import SimpleNamespace
+
+    import dexgrasp.grasping.adapt as adapt
+    import dexgrasp.grasping.check as check
+    import dexgrasp.library.posture as posture
+
+    def write(template_path, obj, out_dir, **kw):
+        path = Path(out_dir) / f"{Path(template_path).stem}__{obj}.yaml"
+        path.write_text(str(real(template_path).feix.id))
+        return path
+    monkeypatch.setattr(adapt, "write_adapted", write)
+    real = posture.load_posture
+
+    def load(p):                       # the templates (find_posture) load for real
+        text = Path(p).read_text()
+        return SimpleNamespace(fid=int(text)) if text.isdigit() else real(p)
+    monkeypatch.setattr(posture, "load_posture", load)
+    monkeypatch.setattr(check, "check_posture", lambda post, proto, kin=None: SimpleNamespace(
+        passed=post.fid in passing, drift_mm=1.0, reasons=[] if post.fid in passing
+        else ["VF1: none"]))
+
+
+@pytest.mark.parametrize("passing, kept, held", [
+    ({14}, "14_tripod__marker.yaml", True),          # the second listed type holds it
+    ({2, 14}, "02_small_diameter__marker.yaml", True),   # the first that passes wins
+    (set(), "20_writing_tripod__marker.yaml", False),    # none: the old file stays
+])
+def test_daily_type_search_keeps_the_first_passing_type(monkeypatch, tmp_path, passing, kept,
+                                                        held):
+    """`plan daily --search`: the object's types are tried in order until one passes; the
+    folder then holds that type's file only. When none passes, the object's existing file
+    is left as it was (it may have been tuned), and the search stops at nothing."""
+    from dexgrasp.grasping.adapt import search_daily_types
+    _stub_search(monkeypatch, passing)
+    old = tmp_path / "20_writing_tripod__marker.yaml"
+    old.write_text("hand-tuned")
+    r = search_daily_types("marker", [2, 14, 20], tmp_path)
+    assert r["kept"] == kept and r["passed"] is held
+    assert [t["feix_id"] for t in r["tried"]] == [2, 14, 20][:len(r["tried"])]
+    assert [p.name for p in tmp_path.glob("*__marker.yaml")] == [kept]
+    assert r["tried"][-1]["passed"] is held
+    if not held:
+        assert old.read_text() == "hand-tuned" and len(r["tried"]) == 3
+
+
+def test_daily_type_search_writes_the_first_type_for_a_new_object(monkeypatch, tmp_path):
+    from dexgrasp.grasping.adapt import search_daily_types
+    _stub_search(monkeypatch, set())
+    r = search_daily_types("marker", [2, 14], tmp_path / "new")
+    assert r["kept"] == "02_small_diameter__marker.yaml" and not r["passed"]
+    assert (tmp_path / "new" / r["kept"]).read_text() == "2"
+
+
+def test_cli_daily_search_reports_each_object_and_rejects_unknown_ones(monkeypatch, tmp_path,
+                                                                        capsys):
+    from dexgrasp.cli import main
+    _stub_search(monkeypatch, {14})
+    assert main(["plan", "daily", "--search", "--no-tune", "--only", "marker",
+                 "--out-dir", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "PASS  marker: #2 FAIL (drift 1.0 mm), #14 PASS (drift 1.0 mm); kept " \
+           "14_tripod__marker.yaml" in out and "1/1 objects held" in out
+    assert main(["plan", "daily", "--search", "--only", "markr"]) == 2
+    assert "unknown daily object 'markr'" in capsys.readouterr().err

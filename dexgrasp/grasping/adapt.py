@@ -16,6 +16,16 @@ depends on the object's size:
    digit's grasp target. A digit that never touches stops at ``s_max``. Digits the template
    does not name keep its values.
 3. **Squeeze.** ``squeeze_deg`` past the grasp target along each digit's closing direction.
+4. **Pad types re-planned.** For a pad-opposition type (``feix.opposition: pad``) the closing
+   of step 2 keeps the template's path, which on a new object often ends with the pads
+   nowhere near it (a digit driven to its limits, "never touched"). With ``pad`` on (default:
+   for pad-opposition types) the pad planner
+   (:func:`dexgrasp.grasping.thumb.synthesize_pad_grasp`, ``dexgrasp plan pad``) then solves the
+   contact digits and the object's position together from the hand's best pinches at the
+   object's size; its grasp replaces steps 1-3 when it is clear of the object and of the hand
+   (penetration at most :data:`PAD_MAX_PENETRATION_MM`) with every pad within
+   :data:`PAD_MAX_DISTANCE_MM` of the surface. Otherwise the step-2 grasp is kept, and the
+   notes say why.
 
 The result is a raw posture mapping (file units: mm, degrees) that validates like any library
 file; :func:`dexgrasp.grasping.plan.tune_posture` then tunes it in simulation.
@@ -33,7 +43,15 @@ import numpy as np
 from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.yamlio import safe_load
 
-__all__ = ["adapt_posture", "support", "daily_file_name"]
+__all__ = ["adapt_posture", "support", "daily_file_name", "PAD_MAX_PENETRATION_MM",
+           "PAD_MAX_DISTANCE_MM"]
+
+#: a pad-planner grasp replaces the kinematic fit only if no hand link is deeper than this in
+#: the object or in another hand link [mm] (the validation's own penetration bound) ...
+PAD_MAX_PENETRATION_MM = 1.0
+#: ... and every contact pad is within this of the object's surface [mm] (the planner's
+#: target is 1 mm; 3 mm is what the squeeze still closes).
+PAD_MAX_DISTANCE_MM = 3.0
 
 _DIGIT_ACTS = {"thumb": ("thumb_cmc", "thumb_mcp", "thumb_ip"),
                **{f: (f"{f}_mcp", f"{f}_pip") for f in ("index", "middle", "ring", "little")}}
@@ -74,8 +92,11 @@ def _link_distance(hc, link: str, T_obj_link, parts) -> float:
 
 
 def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: float = 1.8,
-                  squeeze_deg: float = 12.0, kin=None) -> dict:
-    """The template posture file's grasp type on object ``obj`` (module docstring)."""
+                  squeeze_deg: float = 12.0, kin=None, pad: bool | None = None,
+                  seed: int = 0) -> dict:
+    """The template posture file's grasp type on object ``obj`` (module docstring).
+    ``pad``: re-plan with the pad planner (step 4); ``None`` does so for pad-opposition
+    types. ``seed``: the pad planner's seeded starts."""
     from dexgrasp.collision.self_collision import HandCollision
     from dexgrasp.grasping.plan import effective_actuators, last_stage
     from dexgrasp.kinematics import HandKinematics
@@ -155,8 +176,34 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
                     f"; auto-grasp closing fraction per digit {closed} (1 = the template's "
                     f"grasp, {s_max:g} = never touched); squeeze {squeeze_deg:g} deg past "
                     f"contact.")
+    if pad is None:
+        pad = template.feix.opposition == "pad"
+    if pad:
+        out = _pad_replan(out, kin, hc, seed)
     from dexgrasp.grasping.pregrasp import clear_pregrasp
     out, _ = clear_pregrasp(out, kin=kin)   # the rollout teleports the hand there
+    return out
+
+
+def _pad_replan(out: dict, kin, hc, seed: int) -> dict:
+    """Step 4 of the module docstring: the pad planner's grasp of ``out`` when it is clear
+    and on the object, else ``out`` with a note saying why it was kept."""
+    from dexgrasp.grasping.thumb import synthesize_pad_grasp
+    try:
+        new, fit = synthesize_pad_grasp(copy.deepcopy(out), kin, hc, seed=seed)
+    except ValueError as exc:              # no thumb and finger among the expected contacts
+        out["notes"] += f" The pad planner was not used: {exc}."
+        return out
+    far = max(fit.distance_mm)
+    if fit.penetration_mm <= PAD_MAX_PENETRATION_MM and far <= PAD_MAX_DISTANCE_MM:
+        new["notes"] = (f"Feix #{out['feix']['id']} {out['feix']['name']} on {out['object']} "
+                        f"by `dexgrasp plan adapt`, re-planned by the pad planner (seed "
+                        f"{seed}), whose notes follow; the template-path fit it replaced: "
+                        f"{out['notes']} Pad planner: {new['notes']}")
+        return new
+    out["notes"] += (f" The pad planner's grasp (seed {seed}) was not used: penetration "
+                     f"{fit.penetration_mm:.2f} mm (at most {PAD_MAX_PENETRATION_MM:g}), "
+                     f"farthest pad {far:.2f} mm (at most {PAD_MAX_DISTANCE_MM:g}).")
     return out
 
 
@@ -194,3 +241,52 @@ def write_adapted(template_path, obj: str, out_dir, *, kin=None, **kw):
         head.append(f"# Hand: {repo_relative(kin.spec.path)} (check and tune with --spec).")
     path.write_text(dump_posture_text(data, head))
     return path
+
+
+def search_daily_types(obj: str, type_ids, out_dir, *, library=None, spec=None,
+                       protocol: str = "dexgrasp", seed: int = 0, pad=None, tune: bool = False,
+                       budget: int = 8) -> dict:
+    """Adapt ``obj``'s listed grasp types ``type_ids`` in order (each from its posture in
+    ``library``, for the hand file ``spec``), judge each adapted file by the full
+    validation protocol (tuned first with ``tune``), and keep the first that passes as
+    ``out_dir/NN_name__obj.yaml``, removing every other file of ``obj`` there (one posture
+    per object). When none passes, ``out_dir`` keeps the object's file as it was (perhaps
+    tuned by hand), or gets the first type's file if it had none. The candidates are
+    written in a scratch folder first, so a failure mid-search leaves ``out_dir`` as it
+    was. Returns ``{"object", "kept" (file name), "passed",
+    "tried": [{"feix_id", "passed", "drift_mm", "reasons"}]}``."""
+    import shutil
+    import tempfile
+
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.check import check_posture
+    from dexgrasp.library.posture import find_posture, load_posture
+    kin = kinematics_from_config({"hand": {"spec": str(spec) if spec else None}})
+    out_dir = Path(out_dir)
+    tried, files, keep = [], [], None
+    with tempfile.TemporaryDirectory(prefix=f"dexgrasp_{obj}_") as tmp:
+        for i in type_ids:
+            path = write_adapted(find_posture(int(i), library).path, obj, tmp,
+                                 kin=kin if spec else None, pad=pad, seed=seed)
+            if tune:
+                from dexgrasp.grasping.plan import tune_posture
+                tune_posture(path, protocol=protocol, budget=budget, seed=seed, write=True,
+                             kin=kin)
+            res = check_posture(load_posture(path), protocol, kin=kin)
+            tried.append({"feix_id": int(i), "passed": bool(res.passed),
+                          "drift_mm": res.drift_mm, "reasons": list(res.reasons)})
+            files.append(path)
+            if res.passed:
+                keep = path
+                break
+        if keep is None and files and not list(out_dir.glob(f"*__{obj}.yaml")):
+            keep = files[0]
+        if keep is not None:
+            out_dir.mkdir(parents=True, exist_ok=True)
+            for old in out_dir.glob(f"*__{obj}.yaml"):
+                old.unlink()
+            shutil.copy(keep, out_dir / keep.name)
+    if keep is None:
+        keep = next(iter(sorted(out_dir.glob(f"*__{obj}.yaml"))), None)
+    return {"object": obj, "kept": keep.name if keep else None,
+            "passed": any(t["passed"] for t in tried), "tried": tried}

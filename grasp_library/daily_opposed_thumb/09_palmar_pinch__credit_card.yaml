@@ -5,29 +5,25 @@
 feix: {id: 9, name: Palmar Pinch, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
 object: credit_card
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-42.24, -45.46, -150.8]
+  position_mm: [-44.77, -37.03, -137.0]
   rpy_deg: [-17.1, -53.6, -69.1]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -27.4, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 53.48, thumb_mcp: 8.0, thumb_ip: 8.0, index_abd: -60.0, index_mcp: 120.0, index_pip: 8.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 65.48, index_mcp: 120.0, index_pip: 8.0, thumb_mcp: 8.0, thumb_ip: 8.0, index_abd: -60.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 55.73, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -26.01, index_mcp: 90.05, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 55.73, thumb_cmc: 2.19, thumb_mcp: 14.67, thumb_ip: 0.82, index_abd: -26.01, index_mcp: 115.05, index_pip: 2.83, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 55.73, thumb_cmc: 14.19, thumb_mcp: 26.67, thumb_ip: 12.82, index_abd: -26.01, index_mcp: 120.0, index_pip: 14.83, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
 notes: >-
-  Feix #9 Palmar Pinch adapted from 09_palmar_pinch.yaml (coin_us_quarter) to credit_card by
-  `dexgrasp plan adapt`: palm moved 15.9 mm along its normal; auto-grasp closing fraction per
-  digit {'thumb': 1.8, 'index': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, index+thumb closed +8 deg
-  further; full-protocol result FAIL: VF1: 0 of ['thumb_distal'] touch the object (none;
-  digits none), need 1 link(s) on 1 digit(s); VF2: 0 of ['index_distal'] touch the object
-  (none; digits none), need 1 link(s) on 1 digit(s); disturbance +x: object credit_card flung
-  away; disturbance -x: object credit_card flung away; disturbance .... Pregrasp cleared by
-  `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe put
-  index_proximal-middle_proximal into each other, deepest 0.67 mm): index_abd -60 -> -27.4
-  deg.
+  Feix #9 Palmar Pinch: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic,
+  python-fcl): pads {'thumb': 1.13, 'index': 1.21} mm from the object's surface (target 1),
+  pad normals {'thumb': 31.5, 'index': 16.7} deg off the direction to it, worst penetration 0
+  mm, opposition gap 0.001, the other fingers open; pregrasp opened 25 deg, approach offset
+  [-40.0, 0.0, 0.0] mm (least sweep clearance 3.2 mm), squeeze 12 deg past the grasp.
+  Re-planned from the adapted file (which pinched nothing: index at its -60 deg abduction and
+  120 deg MCP limits) with `plan pad --spec dexgrasp/hand/data/dexlink_opposed_thumb.yaml
+  --write`; `library check --spec`: PASS, drift 2.9 mm, rotation 10.6 deg, weakest contact
+  9.36 N, release shift 4.9 mm; guarded palm-shifted repeats 3 of 3.

@@ -5,26 +5,25 @@
 feix: {id: 14, name: Tripod, category: precision, opposition: pad, virtual_fingers: "2-3", thumb: abducted}
 object: egg
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-92.09, -15.2, -122.89]
+  position_mm: [-84.57, -21.01, -125.3]
   rpy_deg: [0.0, 0.0, 0.0]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 8.68, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.88, index_mcp: 68.47, index_pip: 0.0, middle_abd: 2.73, middle_mcp: 77.22, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 60.0, thumb_cmc: 16.52, thumb_mcp: 14.2, thumb_ip: 0.0, index_abd: -2.91, index_mcp: 62.98, index_pip: 25.19, middle_abd: 2.73, middle_mcp: 70.31, middle_pip: 14.57, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 21.52, thumb_mcp: 19.2, index_mcp: 67.98, index_pip: 30.19, middle_mcp: 75.31, middle_pip: 19.57}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 58.48, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -0.84, index_mcp: 34.15, index_pip: 0.0, middle_abd: 1.02, middle_mcp: 42.76, middle_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0, thumb_abd: 58.48, thumb_cmc: 17.23, thumb_mcp: 17.1, thumb_ip: 2.21, index_abd: -0.84, index_mcp: 59.15, index_pip: 16.72, middle_abd: 1.02, middle_mcp: 67.76, middle_pip: 11.83}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 58.48, thumb_cmc: 29.23, thumb_mcp: 29.1, thumb_ip: 14.21, index_abd: -0.84, index_mcp: 71.15, index_pip: 28.72, middle_abd: 1.02, middle_mcp: 79.76, middle_pip: 23.83}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal, middle_distal], min: 2, min_digits: 2}
 notes: >-
-  Feix #14 Tripod adapted from 14_tripod.yaml (prim_sphere_30) to egg by `dexgrasp plan
-  adapt`: palm moved 7.0 mm along its normal; auto-grasp closing fraction per digit {'thumb':
-  0.68, 'index': 0.88, 'middle': 0.8} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 6 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where
-  thumb_cmc, thumb_mcp, index_mcp, index_pip, middle_mcp, middle_pip stalled; full-protocol
-  result FAIL: disturbance +x: object egg flung away; disturbance -x: drift 64.2 mm, rot 74.2
-  deg; disturbance +y: drift 186.7 mm, rot 165.2 deg; disturbance -y: object egg flung away;
-  disturbance +z: object egg flung away; disturbance -z: drift 119.2 mm, rot 81.5 deg.
+  Feix #14 Tripod: pad grasp planned by `dexgrasp plan pad` (seed 0; kinematic, python-fcl):
+  pads {'thumb': 1.03, 'index': 1.03, 'middle': 1.02} mm from the object's surface (target 1),
+  pad normals {'thumb': 18.6, 'index': 34.5, 'middle': 38.0} deg off the direction to it,
+  worst penetration 0 mm, opposition gap 0.031; pregrasp opened 25 deg, approach offset
+  [-40.0, 0.0, 0.0] mm (least sweep clearance 5.2 mm), squeeze 12 deg past the grasp.
+  Re-planned from the adapted file (flung in four of six directions) with `plan pad --spec
+  dexgrasp/hand/data/dexlink_opposed_thumb.yaml --write`; `library check --spec`: PASS, drift
+  12.4 mm, rotation 6.9 deg, weakest contact 1.16 N, release shift 1.7 mm; guarded
+  palm-shifted repeats 3 of 3 (drift 14.5 mm).
