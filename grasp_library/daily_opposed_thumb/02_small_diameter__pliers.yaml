@@ -12,23 +12,13 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -48.0, thumb_cmc: 48.93, thumb_mcp: 38.72, thumb_ip: 78.59, index_mcp: 74.75, index_pip: 78.13, middle_mcp: 74.8, middle_pip: 78.08, ring_mcp: 62.66, ring_pip: 74.74, little_mcp: 38.95, little_pip: 81.61}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 38.93, thumb_mcp: 50.72, thumb_ip: 80.0, index_mcp: 84.75, index_pip: 88.13, middle_mcp: 84.8, middle_pip: 88.08, ring_mcp: 72.66, ring_pip: 84.74, little_mcp: 48.95, little_pip: 89.02, thumb_abd: -48.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -59.06, thumb_cmc: 37.49, thumb_mcp: 100.0, thumb_ip: 56.9, index_mcp: 93.6, index_pip: 66.52, middle_mcp: 93.6, middle_pip: 66.52, ring_mcp: 73.34, ring_pip: 71.2, little_mcp: 53.05, little_pip: 76.67}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 25.49, thumb_mcp: 100.0, thumb_ip: 68.9, index_mcp: 105.6, index_pip: 78.52, middle_mcp: 105.6, middle_pip: 78.52, ring_mcp: 85.34, ring_pip: 83.2, little_mcp: 65.05, little_pip: 88.67}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Feix #2 Small Diameter adapted from 02_small_diameter.yaml (prim_cylinder_small) to pliers
   by `dexgrasp plan adapt`: palm moved 15.0 mm along its normal; auto-grasp closing fraction
-  per digit {'thumb': 0.96, 'index': 0.76, 'middle': 0.76, 'ring': 0.72, 'little': 0.8} (1 =
-  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp
-  plan tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4
-  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
-  thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc, index_mcp, index_pip, middle_mcp,
-  middle_pip, ring_mcp, ring_pip, little_mcp, little_pip stalled; full-protocol result FAIL:
-  VF2: 3 of ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal',
-  'middle_middle', 'middle_distal', 'ring_proximal', 'ring_middle', 'ring_distal',
-  'little_proximal', 'little_middle', 'little_distal'] touch the object (middle_distal,
-  ring_distal, little_distal; digits little .... Pregrasp cleared by `dexgrasp plan pregrasp`
-  (clearance 0.5 mm; the first keyframe put palm-thumb_proximal into each other, deepest 3.98
-  mm): thumb_abd -48 -> -56.94 deg.
+  per digit {'thumb': 1.4, 'index': 0.76, 'middle': 0.76, 'ring': 0.8, 'little': 0.88} (1 =
+  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
