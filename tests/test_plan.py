@@ -695,6 +695,8 @@ def _stub_search(monkeypatch, passing):
         path.write_text(str(real(template_path).feix.id))
         return path
     monkeypatch.setattr(adapt, "write_adapted", write)
+    monkeypatch.setattr(adapt, "_note_search", lambda path, tried, protocol: path.write_text(
+        f"{path.read_text()} {tried[-1]['feix_id']}"))   # the kept file is marked
     real = posture.load_posture
 
     def load(p):                       # the templates (find_posture) load for real
@@ -725,7 +727,10 @@ def test_daily_type_search_keeps_the_first_passing_type(monkeypatch, tmp_path, p
     assert [t["feix_id"] for t in r["tried"]] == [2, 14, 20][:len(r["tried"])]
     assert [p.name for p in tmp_path.glob("*__marker.yaml")] == [kept]
     assert r["tried"][-1]["passed"] is held
-    if not held:
+    if held:                                   # the kept file's notes say it was chosen
+        fid = r["tried"][-1]["feix_id"]
+        assert (tmp_path / kept).read_text() == f"{fid} {fid}"
+    else:
         assert old.read_text() == "hand-tuned" and len(r["tried"]) == 3
 
 
@@ -748,3 +753,14 @@ def test_cli_daily_search_reports_each_object_and_rejects_unknown_ones(monkeypat
            "14_tripod__marker.yaml" in out and "1/1 objects held" in out
     assert main(["plan", "daily", "--search", "--only", "markr"]) == 2
     assert "unknown daily object 'markr'" in capsys.readouterr().err
+
+
+def test_search_note_names_the_types_that_failed_and_the_one_kept():
+    from dexgrasp.grasping.adapt import search_note
+    tried = [{"feix_id": 7, "passed": False, "drift_mm": 500.0},
+             {"feix_id": 8, "passed": False, "drift_mm": None},
+             {"feix_id": 9, "passed": True, "drift_mm": 1.09}]
+    assert search_note(tried, "dexgrasp") == (
+        "Chosen by `dexgrasp plan daily --search` (protocol dexgrasp): the object's listed "
+        "types #7, #8 failed first; #9 passed (drift 1.1 mm).")
+    assert search_note(tried[2:], "hard").endswith("(protocol hard): #9 passed (drift 1.1 mm).")

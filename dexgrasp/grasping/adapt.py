@@ -278,6 +278,7 @@ def search_daily_types(obj: str, type_ids, out_dir, *, library=None, spec=None,
             files.append(path)
             if res.passed:
                 keep = path
+                _note_search(path, tried, protocol)
                 break
         if keep is None and files and not list(out_dir.glob(f"*__{obj}.yaml")):
             keep = files[0]
@@ -290,3 +291,20 @@ def search_daily_types(obj: str, type_ids, out_dir, *, library=None, spec=None,
         keep = next(iter(sorted(out_dir.glob(f"*__{obj}.yaml"))), None)
     return {"object": obj, "kept": keep.name if keep else None,
             "passed": any(t["passed"] for t in tried), "tried": tried}
+
+
+def search_note(tried, protocol: str) -> str:
+    """The sentence a type search adds to the notes of the file it keeps."""
+    failed = [f"#{t['feix_id']}" for t in tried if not t["passed"]]
+    return (f"Chosen by `dexgrasp plan daily --search` (protocol {protocol}): "
+            + (f"the object's listed type{'s' if len(failed) > 1 else ''} "
+               f"{', '.join(failed)} failed first; " if failed else "")
+            + f"#{tried[-1]['feix_id']} passed (drift {tried[-1]['drift_mm']:.1f} mm).")
+
+
+def _note_search(path: Path, tried, protocol: str) -> None:
+    from dexgrasp.grasping.plan import _header, dump_posture_text
+    text = path.read_text()
+    data = safe_load(text)
+    data["notes"] = f"{data.get('notes', '')} {search_note(tried, protocol)}".strip()
+    path.write_text(dump_posture_text(data, _header(text)))

@@ -20,4 +20,5 @@ notes: >-
   Feix #23 Adduction Grip adapted from 23_adduction_grip.yaml (prim_rod_pen) to pencil by
   `dexgrasp plan adapt`: palm moved 17.5 mm along its normal; auto-grasp closing fraction per
   digit {'index': 1.8, 'middle': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact.
+  12 deg past contact. Chosen by `dexgrasp plan daily --search` (protocol dexgrasp): the
+  object's listed type #20 failed first; #23 passed (drift 0.2 mm).

@@ -21,4 +21,5 @@ notes: >-
   Feix #2 Small Diameter adapted from 02_small_diameter.yaml (prim_cylinder_small) to pliers
   by `dexgrasp plan adapt`: palm moved 15.0 mm along its normal; auto-grasp closing fraction
   per digit {'thumb': 1.4, 'index': 0.76, 'middle': 0.76, 'ring': 0.8, 'little': 0.88} (1 =
-  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Chosen by `dexgrasp
+  plan daily --search` (protocol dexgrasp): #2 passed (drift 1.9 mm).

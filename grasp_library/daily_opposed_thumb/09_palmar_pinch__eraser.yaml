@@ -27,4 +27,6 @@ notes: >-
   pads {'thumb': 1.01, 'index': 1.01} mm from the object's surface (target 1), pad normals
   {'thumb': 31.8, 'index': 15.1} deg off the direction to it, worst penetration 0 mm,
   opposition gap 0.039, the other fingers open; pregrasp opened 25 deg, approach offset
-  [-40.0, 0.0, 0.0] mm (least sweep clearance 3.9 mm), squeeze 12 deg past the grasp.
+  [-40.0, 0.0, 0.0] mm (least sweep clearance 3.9 mm), squeeze 12 deg past the grasp. Chosen
+  by `dexgrasp plan daily --search` (protocol dexgrasp): the object's listed types #7, #8
+  failed first; #9 passed (drift 1.1 mm).

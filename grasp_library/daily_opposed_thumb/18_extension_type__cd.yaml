@@ -28,4 +28,5 @@ notes: >-
   'ring': 0.99} mm from the object's surface (target 1), pad normals {'thumb': 17.3, 'index':
   28.5, 'middle': 30.7, 'ring': 28.5} deg off the direction to it, worst penetration 0.03 mm,
   opposition gap 0; pregrasp opened 25 deg, approach offset [0.0, 0.0, -40.0] mm (least sweep
-  clearance 3.9 mm), squeeze 12 deg past the grasp.
+  clearance 3.9 mm), squeeze 12 deg past the grasp. Chosen by `dexgrasp plan daily --search`
+  (protocol dexgrasp): the object's listed type #12 failed first; #18 passed (drift 3.4 mm).
