@@ -222,6 +222,7 @@ def _daily_search(out_dir, library, only, tune, budget, seed, workers, ids, spec
         jobs.append((o, types))
     kw = {"library": library, "spec": spec, "protocol": protocol, "seed": seed, "pad": pad,
           "tune": tune, "budget": budget}
+
     def line(r) -> str:
         tried = ", ".join(f"#{t['feix_id']} {'PASS' if t['passed'] else 'FAIL'}"
                           + (f" (drift {t['drift_mm']:.1f} mm)"
