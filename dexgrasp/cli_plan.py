@@ -15,6 +15,11 @@ from dexgrasp.grasping.protocol import PROTOCOLS
 __all__ = ["plan_group"]
 
 _PROTOCOLS = click.Choice(list(PROTOCOLS))
+_PAD_OPTION = click.option(
+    "--pad/--no-pad", "pad", default=None,
+    help="Re-plan the grasp with the pad planner (`plan pad`) and keep it when it is "
+         "collision-free with every pad within 3 mm of the object. Default: for "
+         "pad-opposition types only.")
 
 
 @click.group("plan")
@@ -99,10 +104,7 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, rob
 @click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to fit and tune for (default: the built-in hand); use "
                    "with a --library written for it.")
-@click.option("--pad/--no-pad", "pad", default=None,
-              help="Re-plan the grasp with the pad planner (`plan pad`) and keep it when it "
-                   "is collision-free with every pad within 3 mm of the object. Default: for "
-                   "pad-opposition types only.")
+@_PAD_OPTION
 def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad):
     """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning). The
     template's palm pose is moved to the object's size and each contact digit closes along
@@ -146,10 +148,7 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad):
 @click.option("--spec", "spec", type=click.Path(dir_okay=False, exists=True), default=None,
               help="Hand description to fit and tune for (default: the built-in hand); use "
                    "with a --library written for it.")
-@click.option("--pad/--no-pad", "pad", default=None,
-              help="Re-plan the grasp with the pad planner (`plan pad`) and keep it when it "
-                   "is collision-free with every pad within 3 mm of the object. Default: for "
-                   "pad-opposition types only.")
+@_PAD_OPTION
 @click.option("--search", is_flag=True,
               help="Judge each object's adapted posture by the full protocol and, where it "
                    "fails, adapt the object's next listed type (among those that passed in "
@@ -207,19 +206,12 @@ def _daily_search(out_dir, library, only, tune, budget, seed, workers, ids, spec
     """``plan daily --search``: :func:`dexgrasp.grasping.adapt.search_daily_types` per
     object, ``workers`` objects at a time."""
     from dexgrasp.errors import UnknownNameError
-    from dexgrasp.grasping.adapt import search_daily_types
-    from dexgrasp.objects.catalog import load_catalog
-    cat = load_catalog()
-    daily = [n for n, s in cat.items() if s.category == "daily" and s.feix]
+    from dexgrasp.grasping.adapt import daily_type_order, search_daily_types
+    order = daily_type_order(ids)
     for o in only:
-        if o not in daily:
-            raise UnknownNameError("daily object", o, daily)
-    jobs = []
-    for o in daily:
-        if only and o not in only:
-            continue
-        types = [i for i in cat[o].feix if ids is None or i in ids] or list(cat[o].feix)[:1]
-        jobs.append((o, types))
+        if o not in order:
+            raise UnknownNameError("daily object", o, list(order))
+    jobs = [(o, types) for o, types in order.items() if not only or o in only]
     kw = {"library": library, "spec": spec, "protocol": protocol, "seed": seed, "pad": pad,
           "tune": tune, "budget": budget}
 

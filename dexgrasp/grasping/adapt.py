@@ -207,18 +207,25 @@ def _pad_replan(out: dict, kin, hc, seed: int) -> dict:
     return out
 
 
-def daily_assignments(feix_ids=None) -> list[tuple[str, int]]:
-    """``(object, Feix id)`` for every daily object of the catalog: the first grasp type its
-    catalog entry lists (``feix``; the type the object is most typically grasped with), or the
-    first of them in ``feix_ids`` when given (e.g. the types whose library posture passes)."""
+def daily_type_order(feix_ids=None) -> dict[str, list[int]]:
+    """``{object: [Feix id, ...]}`` for every daily object of the catalog: the grasp types its
+    catalog entry lists (``feix``, most typical first), only those in ``feix_ids`` when given
+    (e.g. the types whose library posture passes), or the first listed one if none is."""
     from dexgrasp.objects.catalog import load_catalog
-    out = []
+    out = {}
     for name, spec in load_catalog().items():
         if spec.category != "daily" or not spec.feix:
             continue
         pick = [i for i in spec.feix if feix_ids is None or i in feix_ids]
-        out.append((name, (pick or list(spec.feix))[0]))
+        out[name] = pick or list(spec.feix)[:1]
     return out
+
+
+def daily_assignments(feix_ids=None) -> list[tuple[str, int]]:
+    """``(object, Feix id)`` for every daily object of the catalog: the first grasp type its
+    catalog entry lists (``feix``; the type the object is most typically grasped with), or the
+    first of them in ``feix_ids`` when given (e.g. the types whose library posture passes)."""
+    return [(name, types[0]) for name, types in daily_type_order(feix_ids).items()]
 
 
 def write_adapted(template_path, obj: str, out_dir, *, kin=None, **kw):
