@@ -258,6 +258,38 @@ def test_motors_off_after_the_grasp_lose_the_contacts(pinch_result, pinch):
     assert res.max_current_a == 0.0  # measured during the (unpowered) settle
     assert any(r.startswith("VF") for r in res.reasons), res.reasons
     assert any(r.startswith("disturbance") for r in res.reasons), res.reasons
+    # the no-push control of the failed pushes: with nothing pressing it and gravity off the
+    # coin floats where the grasp left it (0.3 mm on 2026-12-21; it may turn past 15 deg with
+    # the spin the contacts left it), while the pushes carry it off; a passing check does not
+    # run the control
+    assert res.rest_drift_mm is not None and res.rest_drift_mm < 20.0, res.rest_drift_mm
+    assert pinch_result.rest_drift_mm is None and pinch_result.rest_rotation_deg is None
+
+
+def test_the_no_push_control_finds_a_pinch_that_squirts_the_object_out_at_rest():
+    """A thumb-index pad pinch of an AA cell on the opposed-thumb hand (tests/data: what
+    `dexgrasp plan adapt aa_battery --type 9 --library grasp_library/feix_opposed_thumb
+    --spec dexgrasp/hand/data/dexlink_opposed_thumb.yaml --no-tune` planned on 2026-12-21).
+    Both pads press the cell with ~8 N once settled, and every m g push loses it; but the
+    0.23 N pushes are not the cause: the index sits at the edge of its workspace (index_mcp
+    119.8 of 120 deg), the worm-geared thumb out-pushes it (at release 8 N against 3 N) and
+    the cylinder squirts out between the pads about 0.1 s after the settle with no push at
+    all (503 mm in 1.5 s on 2026-12-21). The check says so ("lost at rest", its own failure
+    mode in the experiment summaries) beside the pushes' reasons."""
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.experiments.kinds.grasp_set import failure_mode
+    opposed = kinematics_from_config({"hand": {"spec": str(
+        Path(__file__).parents[1] / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml")}})
+    f = (Path(__file__).parent / "data" / "aa_battery_squirts_2026-12-21" /
+         "09_palmar_pinch__aa_battery.yaml")
+    res = check_posture(load_posture(f), "dexgrasp", kin=opposed)
+    assert not res.passed
+    assert {"thumb_distal", "index_distal"} <= set(res.contact_links)   # held once settled
+    assert any(r.startswith("disturbance") for r in res.reasons), res.reasons
+    assert res.rest_drift_mm > 20.0, res.rest_drift_mm
+    assert any(r.startswith("lost at rest") for r in res.reasons), res.reasons
+    rec = {"trial_id": "aa", "status": "ok", "passed": False, "metrics": res.to_dict()}
+    assert failure_mode(rec) == "lost at rest"
 
 
 def test_lift_protocol_lifts_from_the_grasp_pose(pinch):

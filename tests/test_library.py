@@ -427,15 +427,18 @@ def test_failure_modes_sort_misses_by_the_first_check_they_fail():
             rec("e", reasons=["VF2: 1 of ['index_distal'] touch"], contacts=held),
             rec("f", reasons=["penetration 2.94 mm > 1 mm"], contacts=held),
             rec("g", status="error"),
-            rec("h", reasons=["rollout: physics blow-up"])]
+            rec("h", reasons=["rollout: physics blow-up"]),
+            rec("i", reasons=["disturbance +x: object o flung away", "lost at rest: with no "
+                              "push the object also moves 503.4 mm, 29.9 deg in 1.5 s"],
+                contacts=held)]
     modes = [failure_mode(r) for r in recs]
     assert modes == [None, "approach presses", "no contact once settled",
                      "slips under disturbance", "wrong contacts", "penetration", "error",
-                     "rollout failed"]
+                     "rollout failed", "lost at rest"]
     out = _failure_modes(recs)
     assert list(out) == ["error", "approach presses", "rollout failed",
-                         "no contact once settled", "penetration", "slips under disturbance",
-                         "wrong contacts"]
+                         "no contact once settled", "penetration", "lost at rest",
+                         "slips under disturbance", "wrong contacts"]
     assert out["wrong contacts"] == "1: e" and "a" not in " ".join(out.values())
 
 

@@ -111,6 +111,15 @@ class PostureResult:
     #: teleported into itself (PyBullet pushes the links apart); a grasp, a target the digits
     #: can only reach through each other. A diagnostic, not a pass criterion
     keyframe_self_collisions: list = field(default_factory=list)
+    #: the control of a failed disturbance test: the same hold for as long as one push
+    #: (``Protocol.disturb_s``) from the same settled grasp with no push at all, the drift
+    #: [mm] and rotation [deg] it ends with in the palm frame (same reference as the pushes).
+    #: Beyond the protocol's limits the grasp is lost at rest (the pads squirt the object out,
+    #: a digit yields): the push is not what lost it, and a stronger squeeze or a better
+    #: placement is what it needs, not more friction. Run only when some push fails (None
+    #: otherwise, and under a lift test)
+    rest_drift_mm: float | None = None
+    rest_rotation_deg: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -525,6 +534,11 @@ def _object_com(r, body) -> np.ndarray:
     return np.asarray(pos, dtype=float)
 
 
+#: the reason's opening when the no-push control of a failed disturbance test loses the
+#: object too (CheckResult.rest_drift_mm)
+LOST_AT_REST = "lost at rest"
+
+
 def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) -> None:
     """The six pushes, each from the settled grasp. Drift and rotation are measured in the
     palm frame from ``T_ref`` (the object in the palm frame; default: the settled grasp)."""
@@ -560,6 +574,18 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
             if proto.fail_fast:
                 break
     res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
+    if not proto.fail_fast and any(not v["held"] for v in res.per_direction.values()):
+        # the control: the same hold with no push (CheckResult.rest_drift_mm)
+        r.restore(base)
+        tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered, label="rest")])
+        T1 = _object_in_palm(r, body)
+        res.rest_drift_mm = round(float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3), 3)
+        res.rest_rotation_deg = round(_rot_deg(T0[:3, :3], T1[:3, :3]), 3)
+        if tr.status != "ok" or (res.rest_drift_mm > proto.max_drift_mm
+                                 or res.rest_rotation_deg > proto.max_rotation_deg):
+            res.reasons.append(f"{LOST_AT_REST}: with no push the object also moves "
+                               f"{res.rest_drift_mm:.1f} mm, {res.rest_rotation_deg:.1f} deg "
+                               f"in {proto.disturb_s:g} s")
     r.restore(base)   # leave the rollout at the grasped state (what a picture should show)
 
 

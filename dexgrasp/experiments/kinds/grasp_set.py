@@ -151,6 +151,8 @@ FAILURE_MODES = (
     #                             let go): the grasp pushed it out, or it floats in a loose cage
     "penetration",             # python-fcl finds the hand deeper in the object than allowed
     "self-collision",          # non-adjacent hand links touch
+    "lost at rest",            # touching after the settle, but lost within one push's time
+    #                            with no push at all (the control of a failed push test)
     "slips under disturbance",  # held at rest, but a push moves it past the drift/rotation limit
     "wrong contacts",          # held, but not by the posture's virtual fingers
     "other",
@@ -176,6 +178,8 @@ def failure_mode(record) -> str | None:
         return "penetration"
     if any(r.startswith("self-collision") for r in reasons):
         return "self-collision"
+    if any(r.startswith("lost at rest") for r in reasons):
+        return "lost at rest"
     if any(r.startswith(("disturbance", "lift")) for r in reasons):
         return "slips under disturbance"
     if any(r.startswith("VF") for r in reasons):
