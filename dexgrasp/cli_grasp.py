@@ -68,6 +68,10 @@ def library_check(files, protocol, render, motors, spec, as_json):
                        f"shift {fmt(res.release_shift_mm, 'mm')}")
             for why in res.reasons:
                 click.echo(f"      {why}")
+            if res.rest_drift_mm is not None and not any(
+                    r.startswith("lost at rest") for r in res.reasons):
+                click.echo(f"      no-push control: held within {res.rest_drift_mm:.1f} mm, "
+                           f"{res.rest_rotation_deg:.1f} deg (the pushes lost it)")
             push = None if res.passed else _release_push_line(res)
             if push:
                 click.echo(f"      {push}")

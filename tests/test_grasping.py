@@ -392,6 +392,35 @@ def test_release_shift_tells_a_staged_pinch_from_one_the_object_falls_into():
     assert a.release_shift_mm > 10.0 > 3.0 > b.release_shift_mm
 
 
+def test_library_check_says_what_the_no_push_control_found(monkeypatch):
+    """``library check`` prints the no-push control's result under a failed push test: a
+    "lost at rest" reason when the grasp lets go with no push, else a line saying the object
+    stayed put and the pushes lost it; nothing when the control did not run."""
+    from types import SimpleNamespace
+
+    from click.testing import CliRunner
+
+    import dexgrasp.grasping.check as check
+    from dexgrasp.cli import cli
+    from dexgrasp.grasping.check import PostureResult
+    held = PostureResult("f", 9, "coin_us_quarter", "dexgrasp", passed=False,
+                         reasons=["disturbance -y: object coin_us_quarter flung away"],
+                         rest_drift_mm=0.3, rest_rotation_deg=9.2)
+    lost = dataclasses.replace(held, reasons=held.reasons + [
+        "lost at rest: with no push the object also moves 503.4 mm, 29.9 deg in 1.5 s"],
+        rest_drift_mm=503.4, rest_rotation_deg=29.9)
+    none = dataclasses.replace(held, rest_drift_mm=None, rest_rotation_deg=None)
+    f = str(library_dir() / "09_palmar_pinch.yaml")
+    for res, want, unwanted in ((held, "no-push control: held within 0.3 mm, 9.2 deg", "lost "
+                                 "at rest"), (lost, "lost at rest: with no push", "no-push"),
+                                (none, "flung away", "no-push")):
+        monkeypatch.setattr(check, "check_posture", lambda *a, res=res, **kw: (
+            res, SimpleNamespace(close=lambda: None)))
+        out = CliRunner().invoke(cli, ["library", "check", f])
+        assert out.exit_code == 1, out.output
+        assert want in out.output and unwanted not in out.output, out.output
+
+
 def test_library_check_names_the_digits_that_pushed_the_object_at_release():
     """A failing ``library check`` line names what the fixture held the object against when it
     let go, strongest digit first, so that two digits pushing the same way (no opposition)

@@ -76,7 +76,7 @@ def _perturbed(posture, trial, seed, noise_mm):
 #: metrics shown in the report's per-trial table, in this order (the rest follow in the JSON)
 _TABLE_FIRST = ("feix_type", "object", "drift_mm", "rotation_deg", "penetration_mm", "epsilon",
                 "contact_margin_n", "release_shift_mm", "release_net_force_n",
-                "approach_contact_n",
+                "rest_drift_mm", "approach_contact_n",
                 "max_current_a")
 
 
