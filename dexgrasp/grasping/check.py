@@ -535,7 +535,7 @@ def _object_com(r, body) -> np.ndarray:
 
 
 #: the reason's opening when the no-push control of a failed disturbance test loses the
-#: object too (CheckResult.rest_drift_mm)
+#: object too (PostureResult.rest_drift_mm)
 LOST_AT_REST = "lost at rest"
 
 
@@ -575,7 +575,7 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
                 break
     res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
     if not proto.fail_fast and any(not v["held"] for v in res.per_direction.values()):
-        # the control: the same hold with no push (CheckResult.rest_drift_mm)
+        # the control: the same hold with no push (PostureResult.rest_drift_mm)
         r.restore(base)
         tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered, label="rest")])
         T1 = _object_in_palm(r, body)

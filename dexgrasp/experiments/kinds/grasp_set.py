@@ -178,7 +178,8 @@ def failure_mode(record) -> str | None:
         return "penetration"
     if any(r.startswith("self-collision") for r in reasons):
         return "self-collision"
-    if any(r.startswith("lost at rest") for r in reasons):
+    from dexgrasp.grasping.check import LOST_AT_REST
+    if any(r.startswith(LOST_AT_REST) for r in reasons):
         return "lost at rest"
     if any(r.startswith(("disturbance", "lift")) for r in reasons):
         return "slips under disturbance"
