@@ -548,8 +548,21 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
     force = proto.force_scale * mass_kg * 9.81
     axes = {"x": 0, "y": 1, "z": 2}
     worst_d, worst_r = 0.0, 0.0
-    for d in proto.directions:
+
+    def hold(label, hooks=()):
+        """The settled grasp held for one push's time with ``hooks`` on every step: the
+        rollout's result, drift [mm] and rotation [deg] from ``T0``, and whether it held."""
         r.restore(base)
+        r.step_hooks = list(hooks)
+        tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered, label=label)])
+        r.step_hooks = []
+        T1 = _object_in_palm(r, body)
+        drift = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3)
+        rot = _rot_deg(T0[:3, :3], T1[:3, :3])
+        return tr, drift, rot, (tr.status == "ok" and drift <= proto.max_drift_mm
+                                and rot <= proto.max_rotation_deg)
+
+    for d in proto.directions:
         vec = np.zeros(3)
         vec[axes[d[1]]] = force if d[0] == "+" else -force
 
@@ -557,14 +570,7 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
             pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=rr.cid)
             p.applyExternalForce(body, -1, vec.tolist(), pos, p.WORLD_FRAME,
                                  physicsClientId=rr.cid)
-        r.step_hooks = [push]
-        tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered,
-                             label=f"disturb{d}")])
-        r.step_hooks = []
-        T1 = _object_in_palm(r, body)
-        drift = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3)
-        rot = _rot_deg(T0[:3, :3], T1[:3, :3])
-        ok = tr.status == "ok" and drift <= proto.max_drift_mm and rot <= proto.max_rotation_deg
+        tr, drift, rot, ok = hold(f"disturb{d}", [push])
         res.per_direction[d] = {"drift_mm": round(drift, 3), "rotation_deg": round(rot, 3),
                                 "held": bool(ok)}
         worst_d, worst_r = max(worst_d, drift), max(worst_r, rot)
@@ -576,13 +582,9 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
     res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
     if not proto.fail_fast and any(not v["held"] for v in res.per_direction.values()):
         # the control: the same hold with no push (PostureResult.rest_drift_mm)
-        r.restore(base)
-        tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered, label="rest")])
-        T1 = _object_in_palm(r, body)
-        res.rest_drift_mm = round(float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3), 3)
-        res.rest_rotation_deg = round(_rot_deg(T0[:3, :3], T1[:3, :3]), 3)
-        if tr.status != "ok" or (res.rest_drift_mm > proto.max_drift_mm
-                                 or res.rest_rotation_deg > proto.max_rotation_deg):
+        _, drift, rot, ok = hold("rest")
+        res.rest_drift_mm, res.rest_rotation_deg = round(drift, 3), round(rot, 3)
+        if not ok:
             res.reasons.append(f"{LOST_AT_REST}: with no push the object also moves "
                                f"{res.rest_drift_mm:.1f} mm, {res.rest_rotation_deg:.1f} deg "
                                f"in {proto.disturb_s:g} s")
