@@ -198,6 +198,66 @@ def hand_kapandji(ctx, seed, tol_mm, as_json):
     click.echo(f"Kapandji score: {d['score']}/10 (tolerance {d['tolerance_mm']:g} mm)")
 
 
+@hand.command("wrap")
+@click.option("--diameter-mm", "diameters", multiple=True,
+              type=click.FloatRange(min=1.0, max=200.0),
+              help="Bar diameter [mm]; repeat.  [default: 10, 15, 20, 25, 30, 40, 50, 60]")
+@click.option("--mu", type=click.FloatRange(min=0.0, min_open=True), default=None,
+              help="Friction coefficient of the epsilon (default: the world configuration's).")
+@click.option("--thumb", is_flag=True,
+              help="Close the thumb too (its flexion from 0 at five abductions), for the "
+                   "wrap it completes; by default it is left out, as if absent.")
+@click.option("--all", "show_all", is_flag=True,
+              help="Also list every placement tried, not only each diameter's best.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
+@click.pass_context
+def hand_wrap(ctx, diameters, mu, thumb, show_all, as_json):
+    """Which bars the four fingers (with --thumb, and the thumb) can enclose against the palm.
+
+    For each diameter a bar across the fingers (along the palm's +y) is seated on the open
+    hand at heights along the palm (and held 4 and 8 mm above that seat), the fingers close
+    on it GraspIt!-style, and the contacts' normals say whether it is enclosed (every planar
+    motion of its cross-section presses into a link: escape < 0) or which sector of
+    directions lets it out. Kinematic (python-fcl); a palm grasp without the thumb (Feix #15
+    Fixed Hook; #5 Light Tool, whose thumb is optional) holds with gravity off only if
+    enclosed. See dexgrasp.analysis.wrap_envelope."""
+    from dexgrasp.analysis.wrap_envelope import DEFAULT_DIAMETERS_MM, wrap_envelope
+    res = wrap_envelope(_kin(ctx), diameters_mm=diameters or DEFAULT_DIAMETERS_MM, mu=mu,
+                        thumb=thumb)
+    d = res.to_dict()
+    if not show_all:
+        d.pop("placements")
+    if as_json:
+        click.echo(_dump(d))
+        return
+    who = "the thumb closing too" if thumb else "the thumb left out"
+    click.echo(f"bar across the four fingers, {who}; "
+               "palm frame: z along the palm (distal), x its normal; directions in the x-z "
+               "plane: 0 deg = away from the palm, 90 = distal, 180 = into the palm, 270 = "
+               f"towards the wrist; epsilon with mu {d['mu']:g}")
+
+    def line(b):
+        way = ("enclosed" if b["enclosed"] else
+               f"open {b['open_deg']:5.1f} deg towards {b['open_middle_deg']:5.1f} deg"
+               if b["open_middle_deg"] is not None else "open along a line")
+        return (f"{b['diameter_mm']:11.1f}  {b['z_mm']:6.1f}  {b['x_mm']:6.1f}  "
+                f"{b['escape']:+7.3f}  {way:38s}  {b['epsilon']:7.4f}  "
+                f"{len(b['contact_links']):2d}  {', '.join(b['contact_links'])}")
+    head = ("diameter_mm    z_mm    x_mm   escape  enclosure                               "
+            "epsilon   n  contacts")
+    click.echo(head)
+    for b in d["best"]:
+        click.echo(line(b))
+    for dm in d["unplaced_diameters_mm"]:
+        click.echo(f"{dm:11.1f}  no placement: the open thumb lies inside the bar at every "
+                   "start")
+    if show_all:
+        click.echo("every placement:")
+        click.echo(head)
+        for b in d["placements"]:
+            click.echo(line(b))
+
+
 @hand.command("opposition")
 @click.option("--gap-mm", "gaps", multiple=True, type=click.FloatRange(min=1.0, max=120.0),
               help="Pinch width between the pads [mm]; repeat.  [default: 5, 20, 40]")

@@ -87,15 +87,22 @@ class WrapFit(NamedTuple):
 
 class _Object:
     """The object's convex collision parts (object frame) as FCL objects, face planes and
-    the union's centroid, and signed link distances / contact witnesses against them."""
+    the union's centroid, and signed link distances / contact witnesses against them
+    (``meshes``: convex trimesh parts to use instead of the named object's)."""
 
-    def __init__(self, name, hc):
+    def __init__(self, name, hc, meshes=None):
         import fcl
         import trimesh
 
         from dexgrasp.grasping.adapt import _parts
         from dexgrasp.grasping.thumb import _face_planes
-        self.meshes, self.objs = _parts(name)
+        if meshes is None:
+            self.meshes, self.objs = _parts(name)
+        else:                      # convex parts given directly (object frame [m])
+            from dexgrasp.collision.self_collision import fcl_geometry
+            self.meshes = tuple(meshes)
+            self.objs = [fcl.CollisionObject(fcl_geometry(m), fcl.Transform())
+                         for m in self.meshes]
         self.faces = _face_planes(self.meshes)
         self.centroid = np.asarray(trimesh.util.concatenate(list(self.meshes)).centroid)
         self.hc = hc
