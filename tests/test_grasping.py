@@ -317,6 +317,29 @@ def test_net_force_at_release_is_the_sum_of_the_contact_forces(pinch_result):
     assert set(pinch_result.release_digit_torque_palm_nm) == set(Fd)
 
 
+def test_closing_offset_is_judged_from_the_pose_before_the_grasp():
+    """Under ``drift_reference: initial`` the settled grasp's own offset from the object's pose
+    before the grasp is measured first: a 20 deg turn while closing is past DexGraspBench's
+    15 deg (so every push would fail by it alone, and the reason says so), a 10 mm shift
+    within its 50 mm is not."""
+    from dexgrasp.grasping.check import MOVED_WHILE_CLOSING, closing_offset_reason
+    from dexgrasp.kinematics.chain import transform
+    proto = get_protocol("dexgraspbench")
+    T_ref = transform([0.01, 0.02, 0.03])
+    assert closing_offset_reason(T_ref, T_ref, proto) == (0.0, 0.0, None)
+    a = np.radians(20.0)
+    turned = T_ref.copy()
+    turned[:3, :3] = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0],
+                               [0, 0, 1]]) @ T_ref[:3, :3]
+    d, rot, why = closing_offset_reason(T_ref, turned, proto)
+    assert d == pytest.approx(0.0, abs=1e-9) and rot == pytest.approx(20.0, abs=1e-6)
+    assert why.startswith(MOVED_WHILE_CLOSING) and "20.0 deg" in why
+    shifted = T_ref.copy()
+    shifted[:3, 3] += [0.0, 0.0, 0.010]
+    d, rot, why = closing_offset_reason(T_ref, shifted, proto)
+    assert d == pytest.approx(10.0) and why is None
+
+
 def test_dexgraspbench_closes_on_a_free_object(base):
     """Under ``dexgraspbench`` nothing holds the cylinder while the hand closes (no fixture, so
     no net force at release is recorded) and drift is measured from its pose before the grasp.
@@ -326,6 +349,9 @@ def test_dexgraspbench_closes_on_a_free_object(base):
     res = check_posture(base, proto)
     assert res.release_net_force_n is None and res.release_net_force_palm_n is None
     assert res.passed, res.reasons
+    # the closing moved the free cylinder, and by less than the limits
+    assert res.closing_shift_mm is not None and res.closing_shift_mm < proto.max_drift_mm
+    assert res.closing_rotation_deg < proto.max_rotation_deg
     assert set(res.per_direction) == {"+z"}
     assert res.approach_contact_n is not None
 

@@ -430,15 +430,19 @@ def test_failure_modes_sort_misses_by_the_first_check_they_fail():
             rec("h", reasons=["rollout: physics blow-up"]),
             rec("i", reasons=["disturbance +x: object o flung away", "lost at rest: with no "
                               "push the object also moves 503.4 mm, 29.9 deg in 1.5 s"],
-                contacts=held)]
+                contacts=held),
+            rec("j", reasons=["moved while closing: the closing hand moved the free object "
+                              "19.2 mm, 20.6 deg from its pose before the grasp (limits 50 mm, "
+                              "15 deg), so every push is judged from there",
+                              "disturbance +x: drift 19.3 mm, rot 20.7 deg"], contacts=held)]
     modes = [failure_mode(r) for r in recs]
     assert modes == [None, "approach presses", "no contact once settled",
                      "slips under disturbance", "wrong contacts", "penetration", "error",
-                     "rollout failed", "lost at rest"]
+                     "rollout failed", "lost at rest", "moved while closing"]
     out = _failure_modes(recs)
     assert list(out) == ["error", "approach presses", "rollout failed",
                          "no contact once settled", "penetration", "lost at rest",
-                         "slips under disturbance", "wrong contacts"]
+                         "moved while closing", "slips under disturbance", "wrong contacts"]
     assert out["wrong contacts"] == "1: e" and "a" not in " ".join(out.values())
 
 

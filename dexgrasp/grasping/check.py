@@ -113,13 +113,21 @@ class PostureResult:
     keyframe_self_collisions: list = field(default_factory=list)
     #: the control of a failed disturbance test: the same hold for as long as one push
     #: (``Protocol.disturb_s``) from the same settled grasp with no push at all, the drift
-    #: [mm] and rotation [deg] it ends with in the palm frame (same reference as the pushes).
+    #: [mm] and rotation [deg] it ends with in the palm frame, from the settled grasp (under
+    #: ``drift_reference: initial`` too, where the pushes measure from the pose before it).
     #: Beyond the protocol's limits the grasp is lost at rest (the pads squirt the object out,
     #: a digit yields): the push is not what lost it, and a stronger squeeze or a better
     #: placement is what it needs, not more friction. Run only when some push fails (None
     #: otherwise, and under a lift test)
     rest_drift_mm: float | None = None
     rest_rotation_deg: float | None = None
+    #: under a protocol whose drift is measured from the object's pose before the grasp
+    #: (``drift_reference: initial``, as DexGraspBench's): how far the closing hand had
+    #: already moved the free object by the settled grasp [mm] and turned it [deg], in the
+    #: palm frame. Past the protocol's limits every push fails by that offset alone, and the
+    #: reasons say so (``moved while closing``). None under the other protocols
+    closing_shift_mm: float | None = None
+    closing_rotation_deg: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -537,28 +545,57 @@ def _object_com(r, body) -> np.ndarray:
 #: the reason's opening when the no-push control of a failed disturbance test loses the
 #: object too (PostureResult.rest_drift_mm)
 LOST_AT_REST = "lost at rest"
+#: the reason's prefix when, under ``drift_reference: initial``, the settled grasp already
+#: sits past the limits from the object's pose before the grasp (PostureResult.closing_shift_mm)
+MOVED_WHILE_CLOSING = "moved while closing"
+
+
+def _offset(Ta, Tb) -> tuple[float, float]:
+    """Distance [mm] and rotation [deg] from pose ``Ta`` to ``Tb`` (4x4, same frame)."""
+    return (float(np.linalg.norm(Tb[:3, 3] - Ta[:3, 3]) * 1e3),
+            _rot_deg(Ta[:3, :3], Tb[:3, :3]))
+
+
+def closing_offset_reason(T_ref, T_grasp, proto) -> tuple[float, float, str | None]:
+    """``(shift [mm], rotation [deg], reason or None)`` of the settled grasp ``T_grasp`` from
+    the object's pose before the grasp ``T_ref`` (both the object in the palm frame): the
+    reason when either is past ``proto``'s drift or rotation limit."""
+    d, rot = _offset(np.asarray(T_ref, float), np.asarray(T_grasp, float))
+    why = None
+    if d > proto.max_drift_mm or rot > proto.max_rotation_deg:
+        why = (f"{MOVED_WHILE_CLOSING}: the closing hand moved the free object {d:.1f} mm, "
+               f"{rot:.1f} deg from its pose before the grasp (limits "
+               f"{proto.max_drift_mm:g} mm, {proto.max_rotation_deg:g} deg), so every push "
+               "is judged from there")
+    return d, rot, why
 
 
 def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) -> None:
     """The six pushes, each from the settled grasp. Drift and rotation are measured in the
-    palm frame from ``T_ref`` (the object in the palm frame; default: the settled grasp)."""
+    palm frame from ``T_ref`` (the object in the palm frame; default: the settled grasp; when
+    given, the settled grasp's own offset from it is recorded first). The no-push control
+    measures from the settled grasp either way: what moves the object with no push."""
     from dexgrasp.sim.rollout import Keyframe
     base = r.save()
-    T0 = _object_in_palm(r, body) if T_ref is None else np.asarray(T_ref, dtype=float)
+    T_grasp = _object_in_palm(r, body)
+    T0 = T_grasp if T_ref is None else np.asarray(T_ref, dtype=float)
+    if T_ref is not None:
+        d, rot, why = closing_offset_reason(T0, T_grasp, proto)
+        res.closing_shift_mm, res.closing_rotation_deg = round(d, 3), round(rot, 3)
+        if why:
+            res.reasons.append(why)
     force = proto.force_scale * mass_kg * 9.81
     axes = {"x": 0, "y": 1, "z": 2}
     worst_d, worst_r = 0.0, 0.0
 
-    def hold(label, hooks=()):
+    def hold(label, hooks=(), ref=T0):
         """The settled grasp held for one push's time with ``hooks`` on every step: the
-        rollout's result, drift [mm] and rotation [deg] from ``T0``, and whether it held."""
+        rollout's result, drift [mm] and rotation [deg] from ``ref``, and whether it held."""
         r.restore(base)
         r.step_hooks = list(hooks)
         tr = r.run([Keyframe(squeeze, proto.disturb_s, powered=powered, label=label)])
         r.step_hooks = []
-        T1 = _object_in_palm(r, body)
-        drift = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]) * 1e3)
-        rot = _rot_deg(T0[:3, :3], T1[:3, :3])
+        drift, rot = _offset(ref, _object_in_palm(r, body))
         return tr, drift, rot, (tr.status == "ok" and drift <= proto.max_drift_mm
                                 and rot <= proto.max_rotation_deg)
 
@@ -581,8 +618,9 @@ def _disturb(r, body, squeeze, proto, res, mass_kg, powered=True, T_ref=None) ->
                 break
     res.drift_mm, res.rotation_deg = round(worst_d, 3), round(worst_r, 3)
     if not proto.fail_fast and any(not v["held"] for v in res.per_direction.values()):
-        # the control: the same hold with no push (PostureResult.rest_drift_mm)
-        _, drift, rot, ok = hold("rest")
+        # the control: the same hold with no push, from the settled grasp
+        # (PostureResult.rest_drift_mm)
+        _, drift, rot, ok = hold("rest", ref=T_grasp)
         res.rest_drift_mm, res.rest_rotation_deg = round(drift, 3), round(rot, 3)
         if not ok:
             res.reasons.append(f"{LOST_AT_REST}: with no push the object also moves "

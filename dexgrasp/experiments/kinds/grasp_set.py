@@ -76,7 +76,7 @@ def _perturbed(posture, trial, seed, noise_mm):
 #: metrics shown in the report's per-trial table, in this order (the rest follow in the JSON)
 _TABLE_FIRST = ("feix_type", "object", "drift_mm", "rotation_deg", "penetration_mm", "epsilon",
                 "contact_margin_n", "release_shift_mm", "release_net_force_n",
-                "rest_drift_mm", "approach_contact_n",
+                "rest_drift_mm", "closing_shift_mm", "approach_contact_n",
                 "max_current_a")
 
 
@@ -153,6 +153,8 @@ FAILURE_MODES = (
     "self-collision",          # non-adjacent hand links touch
     "lost at rest",            # touching after the settle, but lost within one push's time
     #                            with no push at all (the control of a failed push test)
+    "moved while closing",     # drift from the pose before the grasp (DexGraspBench): the
+    #                            closing hand already pushed the free object past the limits
     "slips under disturbance",  # held at rest, but a push moves it past the drift/rotation limit
     "wrong contacts",          # held, but not by the posture's virtual fingers
     "other",
@@ -178,9 +180,11 @@ def failure_mode(record) -> str | None:
         return "penetration"
     if any(r.startswith("self-collision") for r in reasons):
         return "self-collision"
-    from dexgrasp.grasping.check import LOST_AT_REST
+    from dexgrasp.grasping.check import LOST_AT_REST, MOVED_WHILE_CLOSING
     if any(r.startswith(LOST_AT_REST) for r in reasons):
         return "lost at rest"
+    if any(r.startswith(MOVED_WHILE_CLOSING) for r in reasons):
+        return "moved while closing"
     if any(r.startswith(("disturbance", "lift")) for r in reasons):
         return "slips under disturbance"
     if any(r.startswith("VF") for r in reasons):
