@@ -39,7 +39,12 @@ def library_check(files, protocol, render, motors, spec, as_json):
     from pathlib import Path
 
     from dexgrasp.experiments.kinds.common import kinematics_from_config
-    from dexgrasp.grasping.check import LOST_AT_REST, OBJECT_HEIGHT_M, check_posture
+    from dexgrasp.grasping.check import (
+        LOST_AT_REST,
+        MOVED_WHILE_CLOSING,
+        OBJECT_HEIGHT_M,
+        check_posture,
+    )
     from dexgrasp.library.posture import load_posture
     postures = [load_posture(f) for f in files]  # every file valid before any rollout
     kin = kinematics_from_config({"hand": {"spec": spec}}) if spec else None
@@ -70,8 +75,11 @@ def library_check(files, protocol, render, motors, spec, as_json):
                 click.echo(f"      {why}")
             if res.rest_drift_mm is not None and not any(
                     r.startswith(LOST_AT_REST) for r in res.reasons):
+                who = ("the offset the closing made fails it" if any(
+                    r.startswith(MOVED_WHILE_CLOSING) for r in res.reasons)
+                    else "the pushes lost it")
                 click.echo(f"      no-push control: held within {res.rest_drift_mm:.1f} mm, "
-                           f"{res.rest_rotation_deg:.1f} deg (the pushes lost it)")
+                           f"{res.rest_rotation_deg:.1f} deg of the settled grasp ({who})")
             push = None if res.passed else _release_push_line(res)
             if push:
                 click.echo(f"      {push}")

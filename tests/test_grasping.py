@@ -436,10 +436,19 @@ def test_library_check_says_what_the_no_push_control_found(monkeypatch):
         "lost at rest: with no push the object also moves 503.4 mm, 29.9 deg in 1.5 s"],
         rest_drift_mm=503.4, rest_rotation_deg=29.9)
     none = dataclasses.replace(held, rest_drift_mm=None, rest_rotation_deg=None)
+    # under dexgraspbench: the closing's offset, not the pushes, fails a grasp held at rest
+    moved = dataclasses.replace(held, protocol="dexgraspbench", reasons=[
+        "moved while closing: the closing hand moved the free object 18.1 mm, 20.9 deg from "
+        "its pose before the grasp (limits 50 mm, 15 deg), so every push is judged from there",
+        "disturbance +x: drift 19.3 mm, rot 20.7 deg"], rest_drift_mm=1.6,
+        rest_rotation_deg=3.4)
     f = str(library_dir() / "09_palmar_pinch.yaml")
-    for res, want, unwanted in ((held, "no-push control: held within 0.3 mm, 9.2 deg", "lost "
-                                 "at rest"), (lost, "lost at rest: with no push", "no-push"),
-                                (none, "flung away", "no-push")):
+    for res, want, unwanted in ((held, "no-push control: held within 0.3 mm, 9.2 deg of the "
+                                 "settled grasp (the pushes lost it)", "lost at rest"),
+                                (lost, "lost at rest: with no push", "no-push"),
+                                (none, "flung away", "no-push"),
+                                (moved, "held within 1.6 mm, 3.4 deg of the settled grasp (the "
+                                 "offset the closing made fails it)", "pushes lost")):
         monkeypatch.setattr(check, "check_posture", lambda *a, res=res, **kw: (
             res, SimpleNamespace(close=lambda: None)))
         out = CliRunner().invoke(cli, ["library", "check", f])
