@@ -18,17 +18,18 @@ across the fingers along the palm's +y) how well the palm and the four fingers c
    neither touch the bar nor stop a finger; with ``thumb=True`` (``dexgrasp hand wrap
    --thumb``) it closes too, its flexion actuators from 0 at five abductions, for the wrap it
    completes.
-3. **Enclosure.** Each link within ``touch_mm`` of the bar is a contact pushing the bar along
-   the bar's inward surface normal ``n_i`` there. In the bar's cross-section (the palm's x-z
-   plane) the bar can move along a direction ``u`` without pressing into any link when
-   ``u . n_i >= 0`` for every contact. ``escape`` = max over unit ``u`` of min_i ``u . n_i``:
-   negative when the contact normals positively span the plane (the bar is *enclosed*: with
-   no friction at all, every planar motion presses into a link), positive when a sector of
-   directions lets it out; that sector's width and middle direction are reported (angle in the
-   palm's x-z plane: 0 = +x, away from the palm; 90 = +z, distal; 180 = into the palm; 270 =
-   -z, towards the wrist). Beside it the Ferrari-Canny epsilon (L1, unit normal forces,
-   friction ``mu``; :mod:`dexgrasp.metrics.grasp_quality`) of the same contacts about the
-   bar's centre, which friction can make positive where the bar is not enclosed.
+3. **Enclosure.** Each link within ``touch_mm`` of the bar is a contact pushing the bar along the
+   bar's inward surface normal ``n_i`` there (the bar is a 64-sided prism: its face normals, 5.6
+   deg apart, and two contacts on opposite faces face each other exactly). In the bar's
+   cross-section (the palm's x-z plane) the bar can move along a direction ``u`` without pressing
+   into any link when ``u . n_i >= 0`` for every contact. ``escape`` = max over unit ``u`` of
+   min_i ``u . n_i``: negative when the contact normals positively span the plane (the bar is
+   *enclosed*: with no friction at all, every planar motion presses into a link), positive when a
+   sector of directions lets it out; that sector's width and middle direction are reported (angle
+   in the palm's x-z plane: 0 = +x, away from the palm; 90 = +z, distal; 180 = into the palm; 270
+   = -z, towards the wrist). Beside it the Ferrari-Canny epsilon (L1, unit normal forces,
+   friction ``mu``; :mod:`dexgrasp.metrics.grasp_quality`) of the same contacts about the bar's
+   centre, which friction can make positive where the bar is not enclosed.
 
 Per diameter the placement with the most negative ``escape`` (then the larger epsilon, then
 more contacts) is the hand's best. Kinematic and rigid: the physics (motor stall, PyBullet's
