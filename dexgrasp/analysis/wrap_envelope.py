@@ -155,7 +155,7 @@ def wrap_envelope(kin, hc=None, *, diameters_mm=DEFAULT_DIAMETERS_MM, z_mm=None,
     the thumb completes; ``touch_mm``: a link this close is a contact; ``mu``: friction of
     the epsilon (default the world configuration's)."""
     from dexgrasp.grasping.check import _hand_collision
-    from dexgrasp.grasping.wrap import DIGIT_CHAINS, _auto_grasp, _Object
+    from dexgrasp.grasping.wrap import DIGIT_CHAINS, _auto_grasp, _Object, _place_palm
     from dexgrasp.library.posture import actuator_limits_deg
     from dexgrasp.metrics.grasp_quality import contacts_from_points, ferrari_canny_l1
     from dexgrasp.sim.world import WorldConfig
@@ -228,19 +228,12 @@ def wrap_envelope(kin, hc=None, *, diameters_mm=DEFAULT_DIAMETERS_MM, z_mm=None,
         obj = _Object(None, hc, meshes=[_bar(d * 1e-3)])
         mine = []
         for z in z_mm:
-            x = 0.15 + d * 1e-3           # start well above the palm and lower the bar
-            placed = False
-            for _ in range(60):           # sphere tracing along -x onto the open hand
-                T = _palm_in_bar(x, y_mid, z * 1e-3)
-                dist = min(obj.distance(ln, T @ P0[ln]) for ln in seat)
-                err = dist - gap_mm * 1e-3
-                if abs(err) < 0.005e-3:
-                    placed = True
-                    break
-                x -= err if dist > 0 else min(err, -0.5e-3)
-                if x < -0.10:
-                    break
-            if placed:
+            # lowered from well above the palm onto the open hand (sphere tracing)
+            x0 = 0.15 + d * 1e-3
+            T = _place_palm(obj, _palm_in_bar(x0, y_mid, z * 1e-3), gap_mm * 1e-3,
+                            max_m=x0 + 0.10, seat=(seat, P0), iters=60, hair_m=0.0)
+            if T is not None:
+                x = float(np.linalg.inv(T)[0, 3])    # the bar's centre, palm frame x [m]
                 for lift in lift_mm:
                     for abd in abds:
                         b = close(obj, d, z, x + lift * 1e-3, abd)

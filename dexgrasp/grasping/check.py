@@ -138,6 +138,12 @@ def _rot_deg(Ra, Rb) -> float:
     return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
 
 
+def _offset(Ta, Tb) -> tuple[float, float]:
+    """Distance [mm] and rotation [deg] from pose ``Ta`` to ``Tb`` (4x4, same frame)."""
+    return (float(np.linalg.norm(Tb[:3, 3] - Ta[:3, 3]) * 1e3),
+            _rot_deg(Ta[:3, :3], Tb[:3, :3]))
+
+
 def planned_object_in_palm(posture) -> np.ndarray:
     """The object's pose in the palm frame (4x4) as the posture places it, before any motion."""
     return np.linalg.inv(posture.hand_pose_T_object_palm)
@@ -419,9 +425,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         from dexgrasp.library.posture import hand_pose_mapping
         res.settled_hand_pose = hand_pose_mapping(np.linalg.inv(T_settled))
         if T_release is not None:
-            res.release_shift_mm = round(float(np.linalg.norm(
-                T_settled[:3, 3] - T_release[:3, 3])) * 1e3, 3)
-            res.release_rotation_deg = round(_rot_deg(T_release[:3, :3], T_settled[:3, :3]), 3)
+            shift, turn = _offset(T_release, T_settled)
+            res.release_shift_mm, res.release_rotation_deg = round(shift, 3), round(turn, 3)
         res.max_current_a = float(np.abs(tr["current_a"]).max())
         cps = _contact_points(r, body)
         links, pts, nrm = _contacts(r, body, cps)
@@ -548,12 +553,6 @@ LOST_AT_REST = "lost at rest"
 #: the reason's prefix when, under ``drift_reference: initial``, the settled grasp already
 #: sits past the limits from the object's pose before the grasp (PostureResult.closing_shift_mm)
 MOVED_WHILE_CLOSING = "moved while closing"
-
-
-def _offset(Ta, Tb) -> tuple[float, float]:
-    """Distance [mm] and rotation [deg] from pose ``Ta`` to ``Tb`` (4x4, same frame)."""
-    return (float(np.linalg.norm(Tb[:3, 3] - Ta[:3, 3]) * 1e3),
-            _rot_deg(Ta[:3, :3], Tb[:3, :3]))
 
 
 def closing_offset_reason(T_ref, T_grasp, proto) -> tuple[float, float, str | None]:

@@ -142,16 +142,25 @@ def _groups(data):
             for g in data["expected_contacts"]]
 
 
-def _place_palm(obj, T, gap_m, max_m=0.08):
+def _place_palm(obj, T, gap_m, max_m=0.08, seat=None, iters=40, hair_m=0.02e-3):
     """``T`` moved along its palm normal until the palm is ``gap_m`` from the object, or
     None (sphere tracing: a move along the normal by the distance error never overshoots a
-    convex gap; a few iterations settle non-convex ones)."""
+    convex gap; a few iterations settle non-convex ones). ``seat``: instead of the palm,
+    ``(links, P)``: the nearest of those links, posed by ``P`` in the palm frame. ``hair_m``
+    is added to the gap (by default a hair over it, so a file's 0.01 mm rounding keeps it)."""
     T = T.copy()
     n = T[:3, 0]
     moved = 0.0
-    gap_m += 0.02e-3           # a hair over the gap, so the file's 0.01 mm rounding keeps it
-    for _ in range(40):
-        d = obj.distance("palm", T)
+    gap_m += hair_m
+
+    def dist(T):
+        if seat is None:
+            return obj.distance("palm", T)
+        links, P = seat
+        return min(obj.distance(ln, T @ P[ln]) for ln in links)
+
+    for _ in range(iters):
+        d = dist(T)
         err = d - gap_m
         if abs(err) < 0.005e-3:
             return T
@@ -160,7 +169,7 @@ def _place_palm(obj, T, gap_m, max_m=0.08):
         moved += step
         if abs(moved) > max_m:
             return None
-    return T if abs(obj.distance("palm", T) - gap_m) < 0.05e-3 else None
+    return T if abs(dist(T) - gap_m) < 0.05e-3 else None
 
 
 def _turned(T, c, yaw_deg):
