@@ -83,6 +83,9 @@ def library_check(files, protocol, render, motors, spec, as_json):
             push = None if res.passed else _release_push_line(res)
             if push:
                 click.echo(f"      {push}")
+            press = None if res.passed else _self_press_line(res)
+            if press:
+                click.echo(f"      {press}")
             cmd = _keyframe_collision_line(res)
             if cmd:
                 click.echo(f"      {cmd}")
@@ -101,6 +104,24 @@ def _keyframe_collision_line(res) -> str | None:
     each = ", ".join(f"{st}: {a}-{b} {d:.2f} mm" for st, a, b, d in hits[:3])
     more = f" and {len(hits) - 3} more" if len(hits) > 3 else ""
     return f"note: the keyframes command hand links into each other (python-fcl): {each}{more}"
+
+
+#: ``library check`` names the links that press each other when they do with more than this [N]
+SELF_PRESS_N = 10.0
+
+
+def _self_press_line(res) -> str | None:
+    """Which of the hand's own links press each other at the end of the squeeze (strongest
+    three pairs, [N]): a digit held back by its neighbour rather than by the object, or an
+    abduction servo back-driven by it (``None``: under ``SELF_PRESS_N`` in all)."""
+    pairs = res.hand_self_contact_pairs_n or {}
+    if sum(pairs.values()) < SELF_PRESS_N:
+        return None
+    top = sorted(pairs.items(), key=lambda kv: -kv[1])
+    each = ", ".join(f"{k.replace('/', '-')} {v:.1f} N" for k, v in top[:3])
+    more = f" and {len(top) - 3} more" if len(top) > 3 else ""
+    return (f"at the squeeze the hand's links press each other with "
+            f"{sum(pairs.values()):.1f} N: {each}{more}")
 
 
 #: ``library check`` names the digits' pushes when the fixture carried more than this [N]

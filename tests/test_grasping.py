@@ -412,6 +412,13 @@ def test_release_shift_tells_a_staged_pinch_from_one_the_object_falls_into():
     for res in (a, b):
         assert {"thumb_distal", "index_distal"} <= set(res.squeeze_contact_links)
         assert res.release_rotation_deg is not None and res.release_rotation_deg >= 0.0
+        # the per-pair breakdown is the same PyBullet contacts, each reported once
+        pairs = res.hand_self_contact_pairs_n
+        assert sum(pairs.values()) == pytest.approx(res.hand_self_contact_n,
+                                                    abs=1e-3 * (1 + len(pairs)))
+        assert all(k.split("/") == sorted(k.split("/")) for k in pairs)
+        assert list(pairs.values()) == sorted(pairs.values(), reverse=True)
+    assert a.hand_self_contact_n > 0.0 or b.hand_self_contact_n > 0.0
     assert {"thumb_distal", "index_distal"} <= set(b.contact_links)
     assert a.squeeze_contact_links.get("middle_middle", 0.0) > 5.0   # jammed on the coin
     assert "middle_middle" not in b.squeeze_contact_links
@@ -473,6 +480,23 @@ def test_library_check_names_the_digits_that_pushed_the_object_at_release():
     assert "palm (" not in line
     assert _release_push_line(dataclasses.replace(res, release_net_force_n=1.5)) is None
     assert _release_push_line(dataclasses.replace(res, release_net_force_n=None)) is None
+
+
+def test_library_check_names_the_links_that_press_each_other():
+    """A failing ``library check`` names the hand's own links that press each other at the
+    squeeze, strongest pair first, three at most; nothing under 10 N in all."""
+    from dexgrasp.cli_grasp import _self_press_line
+    from dexgrasp.grasping.check import PostureResult
+    pairs = {"middle_proximal/ring_proximal": 61.2, "index_proximal/middle_proximal": 44.3,
+             "little_proximal/ring_proximal": 20.4, "index_distal/middle_distal": 0.5}
+    res = PostureResult("f", 6, "o", "dexgrasp", hand_self_contact_pairs_n=pairs)
+    line = _self_press_line(res)
+    assert line.startswith("at the squeeze the hand's links press each other with 126.4 N")
+    assert line.index("middle_proximal-ring_proximal 61.2 N") < line.index("index_proximal")
+    assert line.endswith("and 1 more")
+    assert _self_press_line(dataclasses.replace(
+        res, hand_self_contact_pairs_n={"index_proximal/middle_proximal": 9.9})) is None
+    assert _self_press_line(dataclasses.replace(res, hand_self_contact_pairs_n={})) is None
 
 
 def test_a_rollout_that_fails_before_its_first_record_is_a_failed_check_not_a_crash():

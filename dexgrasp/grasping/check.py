@@ -60,6 +60,10 @@ class PostureResult:
     motors: str = "on"               # the motor-supply mode of the rollout (MOTOR_MODES)
     squeeze_contact_links: dict[str, float] = field(default_factory=dict)  # [N], object fixed
     hand_self_contact_n: float | None = None  # PyBullet hand-hand normal force at squeeze [N]
+    #: the same per pair of links, ``"link_a/link_b"`` (names sorted) -> [N], strongest first:
+    #: which digits press each other at the end of the squeeze (a digit stopped by its
+    #: neighbour, or a servo abduction back-driven by it, rather than by the object)
+    hand_self_contact_pairs_n: dict[str, float] = field(default_factory=dict)
     #: net force of the hand on the object [N] in the palm frame, at the instant the fixture
     #: lets go (normal and friction forces of every contact summed): what the fixture was
     #: carrying. With only digits touching it is their imbalance, which pushes the object away
@@ -236,6 +240,20 @@ def _contact_n(r, body) -> float:
 _HC: dict[int, tuple] = {}
 
 
+def _self_contact_pairs(r) -> dict[str, float]:
+    """Hand-hand PyBullet normal force [N] now per pair of links (``"a/b"``, names sorted),
+    strongest first; pairs that press with less than 1 mN are left out."""
+    names = r.hand.link_name
+    out: dict[str, float] = {}
+    for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=r.hand.body_id,
+                                physicsClientId=r.cid):
+        if c[9] <= 0:
+            continue
+        a, b = sorted((names.get(c[3], str(c[3])), names.get(c[4], str(c[4]))))
+        out[f"{a}/{b}"] = out.get(f"{a}/{b}", 0.0) + c[9]
+    return {k: round(v, 4) for k, v in sorted(out.items(), key=lambda kv: -kv[1]) if v >= 1e-3}
+
+
 def _hand_collision(spec):
     from dexgrasp.collision.self_collision import HandCollision
     hit = _HC.get(id(spec))
@@ -403,6 +421,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             res.squeeze_actuators_deg = {n: round(float(np.degrees(v)), 3) for n, v in
                                          zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
         res.hand_self_contact_n = round(_contact_n(r, r.hand.body_id), 4)
+        res.hand_self_contact_pairs_n = _self_contact_pairs(r)
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
             r.grasp_snapshot = r.save()
         T_release = None
