@@ -11,8 +11,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.0, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -4.78, index_mcp: 0.0, index_pip: 26.53, middle_abd: 0.0, middle_mcp: 28.24, middle_pip: 20.95, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.0, thumb_mcp: 0.73, thumb_ip: 0.0, index_abd: -25.75, index_mcp: 0.0, index_pip: 63.51, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 10.0, thumb_mcp: 10.73, thumb_ip: 10.0, index_abd: -25.75, index_mcp: 10.0, index_pip: 73.51, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 0.1, thumb_mcp: 0.55, thumb_ip: 0.0, index_abd: -25.75, index_mcp: 0.0, index_pip: 63.48, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 23.21, thumb_cmc: 5.1, thumb_mcp: 5.55, thumb_ip: 5.0, index_abd: -25.75, index_mcp: 5.0, index_pip: 68.48, middle_abd: 0.0, middle_mcp: 120.0, middle_pip: 89.02, ring_abd: 0.0, ring_mcp: 120.0, ring_pip: 89.02, little_abd: 0.0, little_mcp: 120.0, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
@@ -35,12 +35,16 @@ notes: >-
   pregrasp` (clearance 0.5 mm; the first keyframe put index_distal-middle_middle,
   index_distal-middle_distal, index_proximal-middle_proximal, index_middle-middle_middle,
   index_middle-middle_proximal into each other, deepest 8.38 mm): index_abd -51.5 -> -9.56,
-  index_pip 38.81 -> 26.53 deg. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 8
-  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x0.5,
-  thumb_abd +0 deg; full-protocol result PASS; 2 of 2 repeats with the palm shifted by N(0,
-  0.5 mm) per axis pass.
-  Re-tuned on 2026-12-21 with `--robust 2` (AVX-512 host), where the file before let the bead
-  turn 17.5 deg under the +z push at its own pose (it passed neither shifted repeat of
-  experiments/feix_robustness.yaml on the AVX2 host): the index's abduction halved (-51.5 ->
-  -25.75 deg). It passes its own pose and 3 of its 4 palm shifts (the lost one: the bead turns
-  15.4-20.8 deg), so it is still fragile.
+  index_pip 38.81 -> 26.53 deg. Re-tuned on 2026-12-21 with `--robust 2` (AVX-512 host), where
+  the file before let the bead turn 17.5 deg under the +z push at its own pose (it passed
+  neither shifted repeat of experiments/feix_robustness.yaml on the AVX2 host): the index's
+  abduction halved (-51.5 -> -25.75 deg). It passes its own pose and 3 of its 4 palm shifts
+  (the lost one: the bead turns 15.4-20.8 deg), so it is still fragile. Tuned by `dexgrasp
+  plan tune` (protocol dexgrasp, seed 0, 3 screened rollouts): squeeze file deg, offset (0.0,
+  0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 5 deg past where thumb_cmc,
+  thumb_mcp, thumb_ip, index_mcp, index_pip stalled; full-protocol result PASS; 2 of 2 repeats
+  with the palm shifted by N(0, 0.5 mm) per axis pass. That re-tune (2026-12-23, `plan tune
+  --budget 8 --robust 2 --workers 2`) answers the file before it turning the sphere 15.2 deg
+  under the -x push here (out/feix_s1): now 12.8 deg; with the hand moved 1 mm along the
+  object's +-x, +-y, +-z (six `library check` runs) it passes 5 of 6 (the file before: 3 of 6),
+  the sixth, as for the file before, failing because the approach presses the sphere (13 N).
