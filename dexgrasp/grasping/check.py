@@ -240,18 +240,21 @@ def _contact_n(r, body) -> float:
 _HC: dict[int, tuple] = {}
 
 
-def _self_contact_pairs(r) -> dict[str, float]:
-    """Hand-hand PyBullet normal force [N] now per pair of links (``"a/b"``, names sorted),
-    strongest first; pairs that press with less than 1 mN are left out."""
+def _self_contacts(r) -> tuple[float, dict[str, float]]:
+    """Hand-hand PyBullet normal force [N] now: the sum (:func:`_contact_n` of the hand on
+    itself) and per pair of links (``"a/b"``, names sorted), strongest first, leaving out
+    pairs under 1 mN; one query for both."""
     names = r.hand.link_name
-    out: dict[str, float] = {}
+    total, out = 0.0, {}
     for c in p.getContactPoints(bodyA=r.hand.body_id, bodyB=r.hand.body_id,
                                 physicsClientId=r.cid):
+        total += c[9]
         if c[9] <= 0:
             continue
         a, b = sorted((names.get(c[3], str(c[3])), names.get(c[4], str(c[4]))))
         out[f"{a}/{b}"] = out.get(f"{a}/{b}", 0.0) + c[9]
-    return {k: round(v, 4) for k, v in sorted(out.items(), key=lambda kv: -kv[1]) if v >= 1e-3}
+    return total, {k: round(v, 4) for k, v in sorted(out.items(), key=lambda kv: -kv[1])
+                   if v >= 1e-3}
 
 
 def _hand_collision(spec):
@@ -420,8 +423,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         if len(tr.channels.get("a", ())):
             res.squeeze_actuators_deg = {n: round(float(np.degrees(v)), 3) for n, v in
                                          zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
-        res.hand_self_contact_n = round(_contact_n(r, r.hand.body_id), 4)
-        res.hand_self_contact_pairs_n = _self_contact_pairs(r)
+        total, res.hand_self_contact_pairs_n = _self_contacts(r)
+        res.hand_self_contact_n = round(float(total), 4)
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
             r.grasp_snapshot = r.save()
         T_release = None
