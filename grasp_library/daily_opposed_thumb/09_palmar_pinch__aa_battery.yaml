@@ -5,22 +5,33 @@
 feix: {id: 9, name: Palmar Pinch, category: precision, opposition: pad, virtual_fingers: "2", thumb: abducted}
 object: aa_battery
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-42.42, -44.99, -151.48]
+  position_mm: [-37.74, -57.01, -136.91]
   rpy_deg: [-17.1, -53.6, -69.1]
 approach:
   offset_mm: [-40.0, 0.0, 0.0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 0.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -27.4, index_mcp: 92.91, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 38.55, thumb_cmc: 23.48, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -60.0, index_mcp: 120.0, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 35.48, index_mcp: 120.0, index_abd: -60.0}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.29, thumb_cmc: 2.74, thumb_mcp: 0.0, thumb_ip: 0.0, index_abd: -27.99, index_mcp: 94.9, index_pip: 0.0, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.29, thumb_cmc: 32.49, thumb_mcp: 6.28, thumb_ip: 0.07, index_abd: -59.97, index_mcp: 110.74, index_pip: 6.8, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_abd: 33.29, thumb_cmc: 37.49, thumb_mcp: 11.28, thumb_ip: 5.07, index_abd: -59.97, index_mcp: 115.74, index_pip: 11.8, middle_abd: 0.0, middle_mcp: 0.0, middle_pip: 0.0, ring_abd: 0.0, ring_mcp: 0.0, ring_pip: 0.0, little_abd: 0.0, little_mcp: 0.0, little_pip: 0.0}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal], min: 1}
   - {vf: 2, links: [index_distal], min: 1, min_digits: 1}
 notes: >-
-  Feix #9 Palmar Pinch adapted from 09_palmar_pinch.yaml (coin_us_quarter) to aa_battery by
-  `dexgrasp plan adapt`: palm moved 16.7 mm along its normal; auto-grasp closing fraction per
-  digit {'thumb': 0.92, 'index': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze
-  12 deg past contact. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the
-  first keyframe put index_proximal-middle_proximal into each other, deepest 0.67 mm):
-  index_abd -60 -> -27.4 deg.
+  Feix #9 Palmar Pinch on aa_battery by `dexgrasp plan adapt`, re-planned by the pad planner
+  (seed 0), whose notes follow; the template-path fit it replaced: Feix #9 Palmar Pinch
+  adapted from 09_palmar_pinch.yaml (coin_us_quarter) to aa_battery by `dexgrasp plan adapt`:
+  palm moved 16.7 mm along its normal; auto-grasp closing fraction per digit {'thumb': 0.92,
+  'index': 1.8} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg past contact.
+  Pad planner: Feix #9 Palmar Pinch: pad grasp planned by `dexgrasp plan pad` (seed 0;
+  kinematic, python-fcl): pads {'thumb': 1.0, 'index': 1.0} mm from the object's surface
+  (target 1), pad normals {'thumb': 11.9, 'index': 13.9} deg off the direction to it, worst
+  penetration 0 mm, opposition gap 0.001, the other fingers open; pregrasp opened 25 deg,
+  approach offset [-40.0, 0.0, 0.0] mm (least sweep clearance 3.7 mm), squeeze 12 deg past the
+  grasp. Pregrasp cleared by `dexgrasp plan pregrasp` (clearance 0.5 mm; the first keyframe
+  put index_proximal-middle_proximal into each other, deepest 0.61 mm): index_abd -59.97 ->
+  -27.99 deg. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, 3 screened rollouts):
+  squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze
+  5 deg past where thumb_cmc, thumb_mcp, thumb_ip, index_mcp, index_pip stalled; full-protocol
+  result PASS. Chosen by `dexgrasp plan daily --search` (protocol dexgrasp): #9 passed (drift
+  1.0 mm).
