@@ -114,14 +114,14 @@ def _self_press_line(res) -> str | None:
     """Which of the hand's own links press each other at the end of the squeeze (strongest
     three pairs, [N]): a digit held back by its neighbour rather than by the object, or an
     abduction servo back-driven by it (``None``: under ``SELF_PRESS_N`` in all)."""
-    pairs = res.hand_self_contact_pairs_n or {}
-    if sum(pairs.values()) < SELF_PRESS_N:
+    pairs = res.hand_self_contact_pairs_n or {}   # strongest first (check._self_contacts)
+    total = sum(pairs.values())
+    if total < SELF_PRESS_N:
         return None
-    top = sorted(pairs.items(), key=lambda kv: -kv[1])
+    top = list(pairs.items())
     each = ", ".join(f"{k.replace('/', '-')} {v:.1f} N" for k, v in top[:3])
     more = f" and {len(top) - 3} more" if len(top) > 3 else ""
-    return (f"at the squeeze the hand's links press each other with "
-            f"{sum(pairs.values()):.1f} N: {each}{more}")
+    return f"at the squeeze the hand's links press each other with {total:.1f} N: {each}{more}"
 
 
 #: ``library check`` names the digits' pushes when the fixture carried more than this [N]
