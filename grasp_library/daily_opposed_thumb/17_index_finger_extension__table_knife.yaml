@@ -12,8 +12,8 @@ approach:
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 6.25, thumb_abd: -60.0, thumb_cmc: 72.39, thumb_mcp: 0.0, thumb_ip: 46.36}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -60.0, thumb_cmc: 56.99, thumb_mcp: 0.0, thumb_ip: 54.48, index_mcp: 120.0, index_pip: 0.0, middle_mcp: 97.24, middle_pip: 89.02, ring_mcp: 51.31, ring_pip: 89.02, little_mcp: 27.41, little_pip: 87.55}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 46.99, thumb_ip: 66.48, index_mcp: 120.0, middle_mcp: 107.24, middle_pip: 89.02, ring_mcp: 61.31, ring_pip: 89.02, little_mcp: 37.41, little_pip: 89.02}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -60.0, thumb_cmc: 18.65, thumb_mcp: 100.0, thumb_ip: 12.09, index_mcp: 120.0, index_pip: 0.0, middle_mcp: 116.23, middle_pip: 89.02, ring_mcp: 61.65, ring_pip: 89.02, little_mcp: 34.43, little_pip: 89.02}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 6.65, thumb_mcp: 100.0, thumb_ip: 0.09, index_mcp: 120.0, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 73.65, ring_pip: 89.02, little_mcp: 46.43, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 3, min_digits: 3}
@@ -21,13 +21,7 @@ expected_contacts:
 notes: >-
   Feix #17 Index Finger Extension adapted from 17_index_finger_extension.yaml
   (prim_tool_handle) to table_knife by `dexgrasp plan adapt`: palm moved -2.5 mm along its
-  normal; auto-grasp closing fraction per digit {'thumb': 1.2, 'index': 1.8, 'middle': 1.44,
-  'ring': 1.6, 'little': 1.48} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg
-  past contact. Tuned by `dexgrasp plan tune` (protocol dexgrasp, seed 0, hand
-  dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4 screened rollouts): squeeze file deg,
-  offset (0.0, 0.0, 0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where
-  thumb_cmc, middle_mcp, ring_mcp, little_mcp, little_pip stalled; full-protocol result FAIL:
-  VF2: 3 of ['middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
-  'ring_middle', 'ring_distal', 'little_proximal', 'little_middle', 'little_distal'] touch the
-  object (ring_proximal, little_proximal, little_distal; digits little, ring), need 3 link(s)
-  on 3 digit(s); VF3: 0 of ....
+  normal; auto-grasp closing fraction per digit {'thumb': 1.6, 'index': 1.8, 'middle': 1.32,
+  'ring': 1.2, 'little': 1.16} (1 = the template's grasp, 1.8 = never touched); squeeze 12 deg
+  past contact. Chosen by `dexgrasp plan daily --search` (protocol dexgrasp): #17 passed
+  (drift 1.3 mm).
