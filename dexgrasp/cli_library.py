@@ -132,7 +132,10 @@ def library_show(grasp, as_json):
         click.echo(f"  {k.time_s:5.2f} s  {k.stage:9s} {vals or '(all 0)'}")
     click.echo("expected contacts")
     for c in p.expected_contacts:
-        click.echo(f"  VF{c.vf}: at least {c.min} of {', '.join(c.links)}")
+        click.echo(f"  VF{c.vf}: at least {c.min} of {', '.join(c.links)}"
+                   + (f" on {c.min_digits} digits" if c.min_digits > 1 else "")
+                   + (" with their fingertips" if c.region == "tip" else "")
+                   + (" (kept straight)" if c.extended else ""))
     if p.notes:
         click.echo(f"notes     {p.notes.strip()}")
     if g.note:

@@ -307,7 +307,8 @@ def test_cli_list_and_show_json(capsys):
     assert [k["stage"] for k in d["keyframes"]][:3] == ["pregrasp", "grasp", "squeeze"]
     assert len(d["keyframes"][0]["actuators_rad"]) == 16
     assert set(d["keyframes"][0]["actuators_deg"]) == set(ACTUATOR_NAMES)
-    assert {"vf", "links", "min", "min_digits", "region"} == set(d["expected_contacts"][0])
+    assert {"vf", "links", "min", "min_digits", "region", "extended"} == \
+        set(d["expected_contacts"][0])
     assert main(["library", "show", "14"]) == 0
     assert "#14 Tripod" in capsys.readouterr().out
     assert main(["library", "list"]) == 0

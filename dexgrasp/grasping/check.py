@@ -92,6 +92,9 @@ class PostureResult:
     #: (object still fixed): where each motor stalled on the object, or reached its target.
     #: ``dexgrasp plan tune``'s contact-relative squeeze drives each digit a set angle past this
     squeeze_actuators_deg: dict[str, float] = field(default_factory=dict)
+    #: the same at the end of the settle, the object free (what an ``extended`` contact group
+    #: is judged on: :meth:`dexgrasp.library.posture.ContactGroup.bent`)
+    settled_actuators_deg: dict[str, float] = field(default_factory=dict)
     #: the weakest contact the posture's expected contacts depend on, once the grasp settled
     #: [N] (the lowest :meth:`ContactGroup.margin_n` over its groups): the contact rule passes
     #: above ``CONTACT_FORCE_N``, so a margin near it is a pass by a thread (None: no groups)
@@ -469,9 +472,13 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         failed_before_contacts = bool(res.reasons)
         touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
         tip_touching = {ln for ln, f in tips.items() if f > CONTACT_FORCE_N}
+        if len(tr.channels.get("a", ())):
+            res.settled_actuators_deg = {n: round(float(np.degrees(v)), 3) for n, v in
+                                         zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
         if proto.check_contacts:
             for vf in posture.expected_contacts:
-                why = vf.unmet(touching, tip_touching)
+                why = vf.unmet(touching, tip_touching) or \
+                    vf.bent(res.settled_actuators_deg)
                 if why:
                     res.reasons.append(why)
         if proto.fail_fast and (failed_before_contacts or (res.reasons and not touching)):

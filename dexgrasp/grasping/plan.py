@@ -191,18 +191,27 @@ def last_stage(keyframes, stage: str) -> int:
     return len(stages) - 1 - stages[::-1].index(stage)
 
 
+def _straight_pips(data) -> set[str]:
+    """The PIP actuators of raw posture ``data``'s extended fingers (``extended: true``,
+    #17's index), which the search leaves where the file has them: a squeeze or reach that
+    curls such a finger round the object fails the grasp type."""
+    return {f"{ln.split('_')[0]}_pip" for grp in data["expected_contacts"]
+            if grp.get("extended") for ln in grp["links"]}
+
+
 def _closing_dirs(data) -> dict[str, float]:
     """Per actuator, the sign in which the squeeze closes (see the module docstring)."""
     eff = effective_actuators(data["keyframes"])
     g = eff[last_stage(data["keyframes"], "grasp")]
     s = eff[last_stage(data["keyframes"], "squeeze")]
     digits = {ln.split("_")[0] for grp in data["expected_contacts"] for ln in grp["links"]}
+    straight = _straight_pips(data)
     out = {}
     for n in ACTUATOR_NAMES:
         d = s[n] - g[n]
         if abs(d) > 1e-9:
             out[n] = float(np.sign(d))
-        elif any(n in _FLEX.get(dg, ()) for dg in digits) and n != "thumb_cmc":
+        elif any(n in _FLEX.get(dg, ()) for dg in digits) and n not in ("thumb_cmc", *straight):
             out[n] = 1.0
     return out
 
@@ -360,7 +369,8 @@ def _reach(out: dict, cand: Candidate) -> None:
     lim = actuator_limits_deg()
     gi = last_stage(out["keyframes"], "grasp")
     eff = effective_actuators(out["keyframes"])
-    names = [n for d in cand.reach_digits for n in _FLEX.get(d, ())]
+    straight = _straight_pips(out)
+    names = [n for d in cand.reach_digits for n in _FLEX.get(d, ()) if n not in straight]
     for kf, e in list(zip(out["keyframes"], eff, strict=True))[gi:]:
         for n in names:
             kf["actuators_deg"][n] = round(float(np.clip(e[n] + cand.reach_deg, *lim[n])), 2)

@@ -36,6 +36,12 @@ OPPOSITIONS: tuple[str, ...] = ("palm", "pad", "side")
 THUMB_POSITIONS: tuple[str, ...] = ("abducted", "adducted")
 
 
+
+#: grasp types with an extended finger, by Feix id: the virtual finger whose contact group
+#: must say ``extended: true`` (#17 Index Finger Extension: the index, VF3, lies straight
+#: along the tool)
+EXTENDED_VF = {17: 3}
+
 def slugify(name: str) -> str:
     """``'Sphere 4 Finger'`` -> ``'sphere_4_finger'`` (lower case, runs of other characters
     replaced by one underscore)."""
@@ -263,6 +269,16 @@ def check_contact_groups(groups, grasp: FeixGrasp | None, ok) -> list[tuple[tupl
                     out.append((p + ("links", j), f"link '{link}' has no fingertip: a "
                                                   f"region 'tip' group lists distal links "
                                                   f"only"))
+        if grasp is not None and grasp.id in EXTENDED_VF and vf == EXTENDED_VF[grasp.id] and \
+                g.get("extended") is not True and ok(p):
+            out.append((p, f"Feix #{grasp.id} {grasp.name}'s VF{vf} is an extended finger: "
+                           f"the group needs 'extended: true'"))
+        if g.get("extended") is True and ok(p + ("links",)):
+            for j, link in enumerate(links):
+                if isinstance(link, str) and link.split("_")[0] in ("thumb", "palm"):
+                    out.append((p + ("links", j), f"link '{link}' is not a finger's: an "
+                                                  f"'extended' group lists the links of "
+                                                  f"fingers with a PIP joint only"))
         n_dig = g.get("min_digits", 1)
         digits = {str(ln).split("_")[0] for ln in links}
         if ok(p + ("min_digits",)) and ok(p + ("links",)) and n_dig > len(digits):

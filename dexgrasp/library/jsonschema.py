@@ -112,7 +112,12 @@ POSTURE_SCHEMA: dict = {
                                "description": "where on the links the contact must be: any"
                                               "where, or (distal links only) the fingertip, "
                                               "the distal half of the tip dome (a tip "
-                                              "pinch)"}}}},
+                                              "pinch)"},
+                    "extended": {"type": "boolean", "default": False,
+                                 "description": "fingers only: each digit of the group must "
+                                                "also stay straight once the grasp settles "
+                                                "(PIP crank at most 20 deg), as the index of "
+                                                "#17 Index Finger Extension"}}}},
         "notes": {"type": "string", "default": "", "description": "free text"},
     },
 }

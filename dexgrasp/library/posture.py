@@ -62,6 +62,14 @@ class LibraryError(InputError):
         super().__init__("\n".join(str(e) for e in self.errors))
 
 
+#: an ``extended`` contact group's fingers count as straight with their PIP crank (actuator
+#: ``{finger}_pip``, 0..89.02 deg for PIP 0..90 deg) at most this far flexed once the grasp
+#: settles [deg]: room for a relaxed finger lying along a handle (the #17 files command 0-8
+#: deg), not for one curled round it (36 deg on the tuned toothbrush candidate that made the
+#: rule, 2026-12-23)
+EXTENDED_PIP_MAX_DEG = 20.0
+
+
 @dataclass(frozen=True)
 class PostureKeyframe:
     """One staged target: ``actuators`` (16,) [rad] reached ``duration_s`` [s] after the
@@ -79,13 +87,17 @@ class ContactGroup:
     least ``min_digits`` distinct digits (:func:`digit_of`). ``region`` ``"tip"`` counts only
     what a distal link presses with its fingertip (the distal half of its tip dome,
     :func:`dexgrasp.hand.geometry.in_tip_region`): a tip pinch, which a pad pinch must not
-    pass for; ``"any"`` (default) counts the whole link."""
+    pass for; ``"any"`` (default) counts the whole link. ``extended`` (fingers only): each of
+    the group's digits must also stay straight once the grasp settles, its PIP crank at most
+    :data:`EXTENDED_PIP_MAX_DEG` (the extended index of #17 Index Finger Extension, which a
+    squeeze that curls the index round the handle must not pass for)."""
 
     vf: int
     links: tuple[str, ...]
     min: int
     min_digits: int = 1
     region: str = "any"
+    extended: bool = False
 
     def counted(self, anywhere, on_tip):
         """What the group counts: ``on_tip`` (links or forces pressed with the fingertip) for
@@ -123,6 +135,21 @@ class ContactGroup:
         def kth(v, k):
             return float("inf") if k <= 0 else (v[k - 1] if len(v) >= k else 0.0)
         return min(kth(f, self.min), kth(g, self.min_digits))
+
+    def bent(self, actuators_deg) -> str | None:
+        """Why an ``extended`` group's digits are not straight at ``actuators_deg`` (actuator
+        name -> measured angle [deg]), or ``None`` (also when the group is not ``extended``)."""
+        if not self.extended:
+            return None
+        out = []
+        for d in sorted({digit_of(ln) for ln in self.links}):
+            v = actuators_deg.get(f"{d}_pip")
+            if v is not None and v > EXTENDED_PIP_MAX_DEG:
+                out.append(f"{d} PIP crank {v:.1f} deg")
+        if not out:
+            return None
+        return (f"VF{self.vf}: not extended ({', '.join(out)} > {EXTENDED_PIP_MAX_DEG:g} deg "
+                f"once settled): the grasp type needs that finger straight")
 
 
 def digit_of(link: str) -> str:
@@ -184,7 +211,8 @@ class Posture:
                                              zip(ACTUATOR_NAMES, k.actuators, strict=True)}}
                           for k in self.keyframes],
             "expected_contacts": [{"vf": c.vf, "links": list(c.links), "min": c.min,
-                                   "min_digits": c.min_digits, "region": c.region}
+                                   "min_digits": c.min_digits, "region": c.region,
+                                   "extended": c.extended}
                                   for c in self.expected_contacts],
             "notes": self.notes}
 
@@ -285,7 +313,8 @@ def _build(loc: Located, grasp: FeixGrasp) -> Posture:
         approach_offset=_readonly(np.array(ap["offset_mm"]) * 1e-3),
         approach_duration_s=float(ap["duration_s"]), keyframes=tuple(kfs),
         expected_contacts=tuple(ContactGroup(g["vf"], tuple(g["links"]), g.get("min", 1),
-                                             g.get("min_digits", 1), g.get("region", "any"))
+                                             g.get("min_digits", 1), g.get("region", "any"),
+                                             bool(g.get("extended", False)))
                                 for g in data["expected_contacts"]),
         notes=data["notes"])
 

@@ -17,7 +17,7 @@ keyframes:
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 3, min_digits: 3}
-  - {vf: 3, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1}
+  - {vf: 3, links: [index_proximal, index_middle, index_distal], min: 1, min_digits: 1, extended: true}
 notes: >-
   Feix #17 Index Finger Extension adapted from 17_index_finger_extension.yaml
   (prim_tool_handle) to fork by `dexgrasp plan adapt`: palm moved 0.0 mm along its normal;
