@@ -35,12 +35,11 @@ CATEGORIES: tuple[str, ...] = ("power", "intermediate", "precision")
 OPPOSITIONS: tuple[str, ...] = ("palm", "pad", "side")
 THUMB_POSITIONS: tuple[str, ...] = ("abducted", "adducted")
 
-
-
 #: grasp types with an extended finger, by Feix id: the virtual finger whose contact group
 #: must say ``extended: true`` (#17 Index Finger Extension: the index, VF3, lies straight
 #: along the tool)
 EXTENDED_VF = {17: 3}
+
 
 def slugify(name: str) -> str:
     """``'Sphere 4 Finger'`` -> ``'sphere_4_finger'`` (lower case, runs of other characters
