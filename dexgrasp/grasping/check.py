@@ -205,6 +205,15 @@ def _tip_forces(r, cps, spec) -> dict[str, float]:
     return out
 
 
+def _last_actuators_deg(tr) -> dict[str, float]:
+    """The actuator angles [deg] at the end of rollout trace ``tr`` ({} when it recorded
+    none)."""
+    if not len(tr.channels.get("a", ())):
+        return {}
+    return {n: round(float(np.degrees(v)), 3) for n, v in
+            zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
+
+
 def _contact_force(c) -> np.ndarray:
     """The force [N, world] one PyBullet contact point of the hand (body A) puts on the object
     (body B): its normal force (along ``contactNormalOnB``, from the object towards the hand,
@@ -423,9 +432,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             return (res, r) if keep_open else res
         links, _, _ = _contacts(r, body)   # end of the squeeze: what it presses on
         res.squeeze_contact_links = {k: round(v, 4) for k, v in sorted(links.items())}
-        if len(tr.channels.get("a", ())):
-            res.squeeze_actuators_deg = {n: round(float(np.degrees(v)), 3) for n, v in
-                                         zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
+        res.squeeze_actuators_deg = _last_actuators_deg(tr)
         total, res.hand_self_contact_pairs_n = _self_contacts(r)
         res.hand_self_contact_n = round(float(total), 4)
         if keep_open:   # the end of the squeeze, before release: see ``keep_open``
@@ -472,9 +479,7 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
         failed_before_contacts = bool(res.reasons)
         touching = {ln for ln, f in links.items() if f > CONTACT_FORCE_N}
         tip_touching = {ln for ln, f in tips.items() if f > CONTACT_FORCE_N}
-        if len(tr.channels.get("a", ())):
-            res.settled_actuators_deg = {n: round(float(np.degrees(v)), 3) for n, v in
-                                         zip(ACTUATOR_NAMES, tr["a"][-1], strict=True)}
+        res.settled_actuators_deg = _last_actuators_deg(tr)
         if proto.check_contacts:
             for vf in posture.expected_contacts:
                 why = vf.unmet(touching, tip_touching) or \
