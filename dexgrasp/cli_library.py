@@ -106,11 +106,17 @@ def library_list(as_json):
 @library_group.command("show")
 @click.argument("grasp")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output (SI units).")
-def library_show(grasp, as_json):
-    """One posture, by Feix id (1..33) or name (e.g. 'Large Diameter', large_diameter)."""
+@click.option("--library", "library", type=click.Path(file_okay=False), default=None,
+              help="Posture folder to look in (default grasp_library/feix), e.g. "
+                   "grasp_library/feix_opposed_thumb.")
+def library_show(grasp, as_json, library):
+    """One posture, by Feix id (1..33) or name (e.g. 'Large Diameter', large_diameter), or a
+    posture file's path (e.g. grasp_library/daily/01_large_diameter__soda_can.yaml)."""
+
     from dexgrasp.hand.names import ACTUATOR_NAMES
-    from dexgrasp.library.posture import find_posture
-    p = find_posture(grasp)
+    from dexgrasp.library.posture import find_posture, load_posture
+    p = load_posture(grasp) if grasp.endswith(".yaml") else \
+        find_posture(grasp, library)
     if as_json:
         d = p.to_dict()
         d["file"] = _rel(p.path)
@@ -130,6 +136,9 @@ def library_show(grasp, as_json):
         vals = ", ".join(f"{n}={np.degrees(v):g}" for n, v in zip(ACTUATOR_NAMES, k.actuators,
                                                                    strict=True) if v != 0)
         click.echo(f"  {k.time_s:5.2f} s  {k.stage:9s} {vals or '(all 0)'}")
+        if k.limited:
+            click.echo(" " * 20 + "torque limits " + ", ".join(
+                f"{n}={v:g} N m" for n, v in k.limited.items()))
     click.echo("expected contacts")
     for c in p.expected_contacts:
         click.echo(f"  VF{c.vf}: at least {c.min} of {', '.join(c.links)}"

@@ -91,3 +91,15 @@ def test_the_tuner_leaves_an_extended_fingers_pip_alone():
     for g in data["expected_contacts"]:
         g.pop("extended", None)
     assert _closing_dirs(data).get("index_pip") == 1.0
+
+
+def test_22_parallel_extension_needs_its_fingers_extended(tmp_path):
+    """#22's VF2 (the four fingers, flat on the object) carries the rule like #17's index."""
+    from dexgrasp.library.feix import EXTENDED_VF, feix_grasp
+    assert EXTENDED_VF == {17: 3, 22: 2} and feix_grasp(22).to_dict()["extended_vf"] == 2
+    src = (ROOT / "grasp_library" / "feix" / "22_parallel_extension.yaml").read_text()
+    assert "min_digits: 4, extended: true}" in src
+    f = tmp_path / "22_parallel_extension.yaml"
+    f.write_text(src.replace("min_digits: 4, extended: true}", "min_digits: 4}"))
+    errs = [str(e) for e in validate_file(f)]
+    assert len(errs) == 1 and "VF2 is an extended finger" in errs[0], errs

@@ -19,6 +19,16 @@ drives its mechanism. The answer is a *drive law* per actuator, in actuator coor
 The firmware runs at ``controller.firmware_rate_hz``, separate from the physics step: the PID
 sees the encoder count (quantised at ``encoder_counts_per_motor_rev x gear ratio``) and its
 duty is held between updates (zero-order hold), as on the ESP32.
+
+Torque-limited channels (:meth:`MotorLayer.set_torque_limits`): the firmware caps a DC
+channel's duty so that its stall torque at the actuator (motor current at zero speed,
+``(duty V_s - V_drop) / (R + R_drop)``, through the gearbox and the worm) is at most the
+limit. A digit then presses with at most that torque wherever it stalls, instead of with the
+PID's output for an angle error, which is what a pinch of a light object needs. The cap is
+open loop on the motor model: the L9110S bridges sense no current, so on the hand the figure
+is as good as the motor's resistance (copper: +0.39 %/K) and the bridge's drop. A worm channel
+still holds a load that would back-drive it up to its tooth strength; the cap limits what it
+pushes with, not what it holds. Servos take no torque command.
 """
 
 from __future__ import annotations
@@ -97,6 +107,7 @@ class MotorLayer:
         self.lo = np.array([a.min for a in acts])
         self.hi = np.array([a.max for a in acts])
         self.powered = np.full(16, bool(powered))
+        self.duty_cap = np.ones(16)
         self.reset(np.zeros(16))
 
     # ---- state ---------------------------------------------------------------------------
@@ -110,7 +121,8 @@ class MotorLayer:
         self.mode[self.is_servo] = SERVO
         self._t_next = 0.0
 
-    _STATE = ("target", "integral", "prev_meas", "duty", "mode", "_t_next", "powered")
+    _STATE = ("target", "integral", "prev_meas", "duty", "mode", "_t_next", "powered",
+              "duty_cap")
 
     def snapshot(self) -> dict:
         """The firmware and drive state, to :meth:`restore` later (with a simulator state)."""
@@ -129,6 +141,33 @@ class MotorLayer:
         """Power per channel (bool or array of 16); an unpowered channel has zero duty."""
         self.powered = np.broadcast_to(np.asarray(powered, dtype=bool), (16,)).copy()
 
+    def stall_torque(self, duty=None) -> np.ndarray:
+        """Actuator-space stall torque [N m] of each channel: a DC channel's zero-speed
+        current at ``duty`` (16, or broadcast; default its duty limit) through the gearbox and
+        the worm; a servo's stall torque at its supply."""
+        d = self.duty_limit if duty is None else np.broadcast_to(
+            np.asarray(duty, dtype=float), (16,))
+        v = self.bridge.drive_voltage(d)
+        tau = np.abs(self.motor.output_torque(v / self._r_total)) * self._stage
+        return np.where(self.is_servo, self.servo_stall, tau)
+
+    def set_torque_limits(self, limits) -> None:
+        """Per-channel drive torque limits [N m] at the actuator (16; ``inf`` or NaN: none).
+
+        Each DC channel's duty is capped where its stall torque equals the limit (the
+        inverse of :meth:`stall_torque`, then the PWM register's truncation keeps it at or
+        below); a limit at or above the channel's stall torque at its duty limit changes
+        nothing. Servo channels ignore it (see the module docstring)."""
+        lim = np.broadcast_to(np.asarray(limits, dtype=float), (16,))
+        lim = np.where(np.isnan(lim), np.inf, lim)
+        if np.any(lim < 0):
+            raise ValueError("torque limits must be >= 0")
+        gear = self.motor.gear_ratio * self.motor.gear_efficiency * self._stage
+        i = np.where(np.isfinite(lim), lim / gear + self.motor.friction_torque, 0.0) \
+            / self.motor.kt
+        duty = (i * self._r_total + self.bridge.drop_v) / self.bridge.supply_v
+        self.duty_cap = np.where(np.isfinite(lim) & self.dc, np.minimum(duty, 1.0), 1.0)
+
     def _encoder(self, a):
         return np.round(a * self.counts_per_rad) / self.counts_per_rad
 
@@ -141,11 +180,12 @@ class MotorLayer:
         i_max = self.i_limit / self.ki
         integral = np.clip(self.integral + err * dt, -i_max, i_max)
         u = self.kp * err + self.ki * integral - self.kd * deriv
-        sat = np.abs(u) > self.duty_limit
+        limit = np.minimum(self.duty_limit, self.duty_cap)
+        sat = np.abs(u) > limit
         # conditional integration (anti-windup): freeze the integral while saturated onwards
         keep = ~(sat & (np.sign(u) == np.sign(err)))
         self.integral = np.where(keep, integral, self.integral)
-        duty = np.clip(u, -self.duty_limit, self.duty_limit)
+        duty = np.clip(u, -limit, limit)
         self.duty = np.where(self.powered & self.dc, self.bridge.quantize(duty), 0.0)
 
     # ---- per physics step ----------------------------------------------------------------
@@ -197,12 +237,3 @@ class MotorLayer:
         self.mode = mode
         i = np.where(self.is_servo, 0.0, i)
         return Drive(v_target, f_max, mode, duty.copy(), i, a_meas)
-
-    # ---- figures for reports ---------------------------------------------------------------
-    def stall_torque(self) -> np.ndarray:
-        """Actuator-space stall torque at full duty [N m] (servo: stall torque at supply)."""
-        v = self.bridge.drive_voltage(self.duty_limit)
-        i = v / (self.motor.resistance_ohm + self.bridge.drop_ohm)
-        tau = self.motor.output_torque(i) * np.where(self.has_worm, self.worm.ratio *
-                                                     self.worm.eta_forward, 1.0)
-        return np.where(self.is_servo, self.servo_stall, tau)

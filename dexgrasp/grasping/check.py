@@ -403,7 +403,8 @@ def check_posture(posture, protocol: Protocol | str = "dexgrasp", *, kin=None,
             wrist = T_w_palm if i == 0 else None
             move = min(posture.approach_duration_s, k.duration_s) if i == 0 else k.duration_s
             frames.append(Keyframe(k.actuators, k.duration_s, move_s=move, wrist=wrist,
-                                   powered=grasp_power, label=k.stage))
+                                   powered=grasp_power, label=k.stage,
+                                   torque_limits=getattr(k, "torque_limits", None)))
         cut = len(frames)
         if proto.release not in ("settle", "start"):   # the fixture lets go as it begins
             cut = next((i for i, k in enumerate(kf) if k.stage == proto.release), cut)

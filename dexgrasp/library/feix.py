@@ -35,12 +35,6 @@ CATEGORIES: tuple[str, ...] = ("power", "intermediate", "precision")
 OPPOSITIONS: tuple[str, ...] = ("palm", "pad", "side")
 THUMB_POSITIONS: tuple[str, ...] = ("abducted", "adducted")
 
-#: grasp types with an extended finger, by Feix id: the virtual finger whose contact group
-#: must say ``extended: true`` (#17 Index Finger Extension: the index, VF3, lies straight
-#: along the tool)
-EXTENDED_VF = {17: 3}
-
-
 def slugify(name: str) -> str:
     """``'Sphere 4 Finger'`` -> ``'sphere_4_finger'`` (lower case, runs of other characters
     replaced by one underscore)."""
@@ -72,6 +66,10 @@ class FeixGrasp:
     vf3: str | None = None
     note: str = ""
     vf1: str = ""
+    #: the virtual finger whose fingers the grasp keeps straight (its contact group must say
+    #: ``extended: true``), or ``None``: #17's index (VF3) along the tool, #22's fingers (VF2)
+    #: flat on the object
+    extended_vf: int | None = None
 
     def __post_init__(self):
         # VF1 defaults to the palm for palm opposition and to the thumb for pad and side
@@ -94,7 +92,8 @@ class FeixGrasp:
     def to_dict(self) -> dict:
         return {"id": self.id, "name": self.name, "category": self.category,
                 "opposition": self.opposition, "virtual_fingers": self.virtual_fingers,
-                "thumb": self.thumb, "vf1": self.vf1, "vf3": self.vf3, "note": self.note}
+                "thumb": self.thumb, "vf1": self.vf1, "vf3": self.vf3,
+                "extended_vf": self.extended_vf, "note": self.note}
 
 
 _ONE_SOURCE = "only one public copy of the table checked gives this entry"
@@ -122,7 +121,7 @@ FEIX_TABLE: tuple[FeixGrasp, ...] = (
     _T(15, "Fixed Hook", "power", "palm", "2-5", "adducted", note=_CONSISTENT),
     _T(16, "Lateral", "intermediate", "side", "2", "adducted"),
     _T(17, "Index Finger Extension", "power", "palm", "3-5", "adducted", vf3="2",
-       note="VF3 '2': " + _ONE_SOURCE),
+       note="VF3 '2': " + _ONE_SOURCE, extended_vf=3),
     _T(18, "Extension Type", "power", "pad", "2-4", "abducted",
        note="VF2 '2-4' per the taxonomy-cell copy; the other copy gives '2-5'"),
     _T(19, "Distal Type", "power", "pad", "2-5", "abducted"),
@@ -130,7 +129,7 @@ FEIX_TABLE: tuple[FeixGrasp, ...] = (
        note="VF2 '3' per the taxonomy-cell copy; the other copy gives '2'"),
     _T(21, "Tripod Variation", "intermediate", "side", "3-4", "abducted",
        note="whole entry: " + _ONE_SOURCE),
-    _T(22, "Parallel Extension", "precision", "pad", "2-5", "adducted"),
+    _T(22, "Parallel Extension", "precision", "pad", "2-5", "adducted", extended_vf=2),
     _T(23, "Adduction Grip", "intermediate", "side", "2", "abducted", vf1="3",
        note="VF1 (middle finger) is inferred from the grasp, not given by the copies checked; "
             "one copy lists the category as power"),
@@ -146,6 +145,10 @@ FEIX_TABLE: tuple[FeixGrasp, ...] = (
     _T(32, "Ventral", "intermediate", "side", "2", "adducted", note=_CONSISTENT),
     _T(33, "Inferior Pincer", "precision", "pad", "2", "abducted"),
 )
+
+#: grasp types with an extended finger, by Feix id: the virtual finger whose contact group
+#: must say ``extended: true`` (:attr:`FeixGrasp.extended_vf`)
+EXTENDED_VF = {g.id: g.extended_vf for g in FEIX_TABLE if g.extended_vf}
 _BY_ID = {g.id: g for g in FEIX_TABLE}
 _BY_KEY = {k: g for g in FEIX_TABLE for k in (g.slug, g.file_stem, g.name.lower())}
 
@@ -268,8 +271,8 @@ def check_contact_groups(groups, grasp: FeixGrasp | None, ok) -> list[tuple[tupl
                     out.append((p + ("links", j), f"link '{link}' has no fingertip: a "
                                                   f"region 'tip' group lists distal links "
                                                   f"only"))
-        if grasp is not None and grasp.id in EXTENDED_VF and vf == EXTENDED_VF[grasp.id] and \
-                g.get("extended") is not True and ok(p):
+        if grasp is not None and vf == grasp.extended_vf and g.get("extended") is not True \
+                and ok(p):
             out.append((p, f"Feix #{grasp.id} {grasp.name}'s VF{vf} is an extended finger: "
                            f"the group needs 'extended: true'"))
         if g.get("extended") is True and ok(p + ("links",)):

@@ -92,7 +92,15 @@ POSTURE_SCHEMA: dict = {
                                                   "previous one [s]"},
                     "actuators_deg": {"type": "object", "additionalProperties": {
                         "type": "number"}, "description": "actuator name -> angle [deg]; "
-                                                          "unnamed ones keep their value"}}}},
+                                                          "unnamed ones keep their value"},
+                    "torque_limits_nm": {
+                        "type": "object", "additionalProperties": {
+                            "type": "number", "exclusiveMinimum": 0},
+                        "description": "DC actuator name -> drive torque limit [N m] at the "
+                                       "actuator, from this keyframe on (the firmware caps "
+                                       "the channel's duty where its stall torque equals "
+                                       "it); unnamed ones keep theirs (none before the "
+                                       "first)"}}}},
         "expected_contacts": {
             "type": "array", "minItems": 1,
             "description": "per virtual finger: links that must touch the object",
@@ -132,6 +140,17 @@ def actuator_limits_deg() -> dict[str, tuple[float, float]]:
             for n, lo, hi in zip(ACTUATOR_NAMES, lim.lo, lim.hi, strict=True)}
 
 
+@lru_cache(maxsize=1)
+def actuator_stall_torque_nm() -> dict[str, float]:
+    """``{actuator: stall torque [N m] at its duty limit}`` of the DC channels of
+    ``HandKinematics.default()`` (the servos take no torque limit)."""
+    from dexgrasp.actuation.motor_layer import MotorLayer
+    from dexgrasp.kinematics import HandKinematics
+    m = MotorLayer(HandKinematics.default().spec)
+    return {n: float(t) for n, t, dc in zip(ACTUATOR_NAMES, m.stall_torque(), m.dc,
+                                             strict=True) if dc}
+
+
 _ACTUATOR_DOC = {
     "thumb_abd": "thumb abduction servo; + turns the thumb's flexion plane from across the "
                  "palm towards the front of the palm",
@@ -162,6 +181,14 @@ def posture_json_schema() -> dict:
                            "maximum": round(lim[n][1], 6),
                            "description": f"{_ACTUATOR_DOC.get(n) or _ACTUATOR_DOC[n[-3:]]} "
                                          f"[deg]"} for n in ACTUATOR_NAMES}}
+    stall = actuator_stall_torque_nm()
+    kf["torque_limits_nm"] = {
+        "type": "object", "additionalProperties": False,
+        "description": kf["torque_limits_nm"]["description"],
+        "properties": {n: {"type": "number", "exclusiveMinimum": 0,
+                           "maximum": round(stall[n], 4),
+                           "description": f"{_ACTUATOR_DOC.get(n) or _ACTUATOR_DOC[n[-3:]]}: "
+                                          f"drive torque limit [N m]"} for n in stall}}
     ec = s["properties"]["expected_contacts"]["items"]["properties"]
     ec["links"]["items"] = {"type": "string", "enum": list(LINK_NAMES)}
     feix = s["properties"]["feix"]

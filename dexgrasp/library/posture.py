@@ -42,6 +42,7 @@ from dexgrasp.library.jsonschema import (
     SCHEMA_COMMENT,
     STAGES,
     actuator_limits_deg,
+    actuator_stall_torque_nm,
 )
 from dexgrasp.yamlio import Located, load_yaml
 
@@ -73,12 +74,23 @@ EXTENDED_PIP_MAX_DEG = 20.0
 @dataclass(frozen=True)
 class PostureKeyframe:
     """One staged target: ``actuators`` (16,) [rad] reached ``duration_s`` [s] after the
-    previous keyframe, i.e. at ``time_s`` [s] on the keyframe clock."""
+    previous keyframe, i.e. at ``time_s`` [s] on the keyframe clock; ``torque_limits``
+    (16,) [N m] the drive torque limits in force from it on (``inf``: none; the file's
+    ``torque_limits_nm``, accumulated like the actuators)."""
 
     stage: str
     duration_s: float
     time_s: float
     actuators: np.ndarray
+    torque_limits: np.ndarray | None = None
+
+    @property
+    def limited(self) -> dict[str, float]:
+        """``{actuator: limit [N m]}`` of the torque-limited actuators at this keyframe."""
+        if self.torque_limits is None:
+            return {}
+        return {n: float(v) for n, v in zip(ACTUATOR_NAMES, self.torque_limits, strict=True)
+                if np.isfinite(v)}
 
 
 @dataclass(frozen=True)
@@ -208,7 +220,8 @@ class Posture:
             "keyframes": [{"stage": k.stage, "duration_s": k.duration_s, "time_s": k.time_s,
                            "actuators_rad": k.actuators.tolist(),
                            "actuators_deg": {n: round(float(np.degrees(v)), 6) for n, v in
-                                             zip(ACTUATOR_NAMES, k.actuators, strict=True)}}
+                                             zip(ACTUATOR_NAMES, k.actuators, strict=True)},
+                           "torque_limits_nm": k.limited}
                           for k in self.keyframes],
             "expected_contacts": [{"vf": c.vf, "links": list(c.links), "min": c.min,
                                    "min_digits": c.min_digits, "region": c.region,
@@ -284,6 +297,19 @@ def _check_keyframes(kfs, ok) -> list:
             elif ok(p) and not lim[n][0] - _LIMIT_TOL_DEG <= v <= lim[n][1] + _LIMIT_TOL_DEG:
                 out.append((p, f"{v:g} deg is outside the valid range [{lim[n][0]:g}, "
                                f"{lim[n][1]:g}] deg of actuator '{n}'"))
+        tl = kf.get("torque_limits_nm")
+        stall = actuator_stall_torque_nm()
+        for n, v in (tl.items() if isinstance(tl, dict) else ()):
+            p = ("keyframes", i, "torque_limits_nm", n)
+            if n not in lim:
+                out.append((p, f"unknown actuator '{n}'{hint(n, lim)}; valid: "
+                               f"{', '.join(stall)}"))
+            elif n not in stall:
+                out.append((p, f"'{n}' is a servo, which takes no torque limit; limited "
+                               f"actuators: {', '.join(stall)}"))
+            elif ok(p) and v > stall[n] + 1e-9:
+                out.append((p, f"{v:g} N m is above the stall torque of '{n}' at its duty "
+                               f"limit ({stall[n]:.4g} N m): it would limit nothing"))
     missing = [s for s in REQUIRED_STAGES if s not in seen]
     if isinstance(kfs, list) and missing and ok(("keyframes",)):
         out.append((("keyframes",), f"missing stage {', '.join(missing)}; stages must go "
@@ -301,12 +327,16 @@ def _build(loc: Located, grasp: FeixGrasp) -> Posture:
     data = apply_defaults(copy.deepcopy(loc.data), POSTURE_SCHEMA)
     hp, ap = data["hand_pose"], data["approach"]
     a, t, kfs = np.zeros(len(ACTUATOR_NAMES)), 0.0, []
+    tau = np.full(len(ACTUATOR_NAMES), np.inf)
     for kf in data["keyframes"]:
-        a = a.copy()
+        a, tau = a.copy(), tau.copy()
         for n, v in kf["actuators_deg"].items():
             a[ACTUATOR_NAMES.index(n)] = np.radians(v)
+        for n, v in (kf.get("torque_limits_nm") or {}).items():
+            tau[ACTUATOR_NAMES.index(n)] = float(v)
         t += float(kf["duration_s"])
-        kfs.append(PostureKeyframe(kf["stage"], float(kf["duration_s"]), t, _readonly(a)))
+        kfs.append(PostureKeyframe(kf["stage"], float(kf["duration_s"]), t, _readonly(a),
+                                   _readonly(tau)))
     return Posture(
         path=Path(loc.file), feix=grasp, object=data["object"],
         hand_pose_T_object_palm=_readonly(hand_pose_matrix(hp)),

@@ -57,7 +57,10 @@ class Keyframe:
     """Move to ``actuators`` (16 [rad]) over ``move_s`` [s], then hold until ``duration_s``.
 
     ``powered``: motor power (bool or 16 bools) during this keyframe; ``wrist``: optional 4x4
-    palm pose in the world frame reached linearly (position) over ``move_s``.
+    palm pose in the world frame reached linearly (position) over ``move_s``;
+    ``torque_limits``: optional (16,) drive torque limits [N m] (``inf``: none) set as the
+    keyframe starts and kept after it (:meth:`MotorLayer.set_torque_limits
+    <dexgrasp.actuation.motor_layer.MotorLayer.set_torque_limits>`).
     """
 
     actuators: np.ndarray
@@ -66,6 +69,7 @@ class Keyframe:
     powered: object = True
     wrist: np.ndarray | None = None
     label: str = ""
+    torque_limits: np.ndarray | None = None
 
 
 @dataclass
@@ -240,6 +244,8 @@ class Rollout:
                 a_from = self.motors.target.copy()
                 a_to = np.clip(np.asarray(kf.actuators, float), self.motors.lo, self.motors.hi)
                 self.motors.set_powered(kf.powered)
+                if kf.torque_limits is not None:
+                    self.motors.set_torque_limits(kf.torque_limits)
                 n = int(round(kf.duration_s / self.world.dt))
                 n_move = max(1, int(round(kf.move_s / self.world.dt)))
                 # no wrist move, or a guarded move that stopped: the wrist stays

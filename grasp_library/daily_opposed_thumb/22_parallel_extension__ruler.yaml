@@ -16,7 +16,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 50.18, thumb_mcp: 25.5, thumb_ip: 10.03, index_mcp: 82.76, index_pip: 29.5, middle_mcp: 93.97, middle_pip: 22.04, ring_mcp: 43.43, ring_pip: 54.65, little_mcp: 67.9, little_pip: 25.2}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
-  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4, extended: true}
 notes: >-
   Feix #22 Parallel Extension adapted from 22_parallel_extension.yaml (prim_plate) to ruler by
   `dexgrasp plan adapt`: palm moved -31.7 mm along its normal, backed off 6 mm to clear the

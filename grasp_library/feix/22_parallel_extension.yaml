@@ -15,7 +15,7 @@ keyframes:
   - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_mcp: 10.06, thumb_ip: 10.0, index_mcp: 28.98, index_pip: 20.16, middle_mcp: 66.8, middle_pip: 19.28, ring_mcp: 56.03, ring_pip: 19.18, little_mcp: 46.88, little_pip: 18.72}}
 expected_contacts:
   - {vf: 1, links: [thumb_distal, thumb_proximal], min: 1}
-  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4}
+  - {vf: 2, links: [index_middle, index_distal, middle_middle, middle_distal, ring_middle, ring_distal, little_middle, little_distal], min: 4, min_digits: 4, extended: true}
 notes: >-
   Parallel extension: a plate edge held between the thumb pad (adducted, under) and the pads
   of the four fingers, which are flexed mainly at the MCPs with nearly straight PIPs. In the
