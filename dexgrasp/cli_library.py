@@ -112,7 +112,6 @@ def library_list(as_json):
 def library_show(grasp, as_json, library):
     """One posture, by Feix id (1..33) or name (e.g. 'Large Diameter', large_diameter), or a
     posture file's path (e.g. grasp_library/daily/01_large_diameter__soda_can.yaml)."""
-
     from dexgrasp.hand.names import ACTUATOR_NAMES
     from dexgrasp.library.posture import find_posture, load_posture
     p = load_posture(grasp) if grasp.endswith(".yaml") else \

@@ -186,7 +186,7 @@ def posture_json_schema() -> dict:
         "type": "object", "additionalProperties": False,
         "description": kf["torque_limits_nm"]["description"],
         "properties": {n: {"type": "number", "exclusiveMinimum": 0,
-                           "maximum": round(stall[n], 4),
+                           "maximum": np.floor(stall[n] * 1e4) / 1e4,   # never above the stall
                            "description": f"{_ACTUATOR_DOC.get(n) or _ACTUATOR_DOC[n[-3:]]}: "
                                           f"drive torque limit [N m]"} for n in stall}}
     ec = s["properties"]["expected_contacts"]["items"]["properties"]
