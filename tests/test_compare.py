@@ -8,7 +8,7 @@ import pytest
 
 from dexgrasp.cli import main
 from dexgrasp.errors import InputError
-from dexgrasp.report.compare import compare_runs
+from dexgrasp.report.compare import compare_runs, format_comparison
 
 
 def _run(path, trials, *, experiment="grasp_set", spec=None, protocol="dexgrasp"):
@@ -108,11 +108,19 @@ def test_daily_runs_of_two_hands_match_by_object(tmp_path, capsys):
     assert main(["compare", str(a), str(b), "--by", "objects"]) == 2
 
 
-def test_matching_by_object_refuses_two_trials_of_one_object(tmp_path):
-    a = _run(tmp_path / "a", [("11_power_sphere__apple", True, 9.5),
-                              ("13_precision_sphere__apple", False, 500.0)])
-    with pytest.raises(InputError, match="both match apple"):
-        compare_runs(a, a, by="object")
+def test_matching_by_object_takes_the_best_of_an_objects_trials(tmp_path):
+    """An object grasped by two types in one run is represented by its pass (then its least
+    drift), whichever order the trials ran in; matching by trial still refuses a shared key."""
+    a = _run(tmp_path / "a", [("13_precision_sphere__apple", False, 500.0),
+                              ("11_power_sphere__apple", True, 9.5)])
+    b = _run(tmp_path / "b", [("13_precision_sphere__apple", False, 500.0),
+                              ("26_sphere_4_finger__apple", False, 12.0)])
+    cmp = compare_runs(a, b, by="object")
+    (row,) = cmp["trials"]
+    assert row["trial_a"] == "11_power_sphere__apple" and row["a"] == "pass"
+    assert row["trial_b"] == "26_sphere_4_finger__apple" and row["b"] == "fail"
+    assert (row["n_a"], row["n_b"]) == (2, 2) and row["change"] == "only_a"
+    assert "apple (#11 of 2 -> #26 of 2)" in format_comparison(cmp)
 
 
 def test_a_comparison_says_when_the_runs_were_on_different_machines(runs, capsys):

@@ -10,7 +10,10 @@ names), one library under two protocols (``--set params.protocol=hard``), and a 
 after an edit, where ``dexgrasp compare --fail-on-regression`` exits 1 if a trial that passed
 in A fails in B. With ``by="object"`` trials are matched by the object their id names
 (``NN_type__OBJECT``, the daily libraries) so two hands that grasp an object with different
-types still line up (``daily_objects`` against ``daily_opposed_thumb``).
+types still line up (``daily_objects`` against ``daily_opposed_thumb``). Where a run grasps an
+object by more than one type (the opposed thumb's sticky-note pad by #9 and #22), the object
+is represented by its best trial: a pass before a fail, then the least drift; the row says how
+many trials the object had (``n_a``, ``n_b``).
 
 Metrics are read from each record's ``metrics`` mapping in the units the experiment reports
 them (for ``grasp_set``: ``drift_mm`` [mm], ``rotation_deg`` [deg], ``epsilon`` [-],
@@ -88,6 +91,15 @@ def _state(rec) -> str:
     return "pass" if rec.get("passed") is True else "fail"
 
 
+def _rank(rec) -> tuple:
+    """Sort key of the trials of one object (lower is better): a pass first, then the least
+    drift, then a present record before a missing one."""
+    if rec is None:
+        return (2, float("inf"))
+    d = _number(rec, "drift_mm")
+    return (0 if rec.get("passed") is True else 1, float("inf") if d is None else d)
+
+
 def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
     """Compare two run directories trial by trial (see the module docstring)::
 
@@ -101,7 +113,8 @@ def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
     ``trial_id`` is the match key (:func:`match_key`); ``trial_a``/``trial_b`` the ids in each
     run (None where missing). Trials are in A's planned order, then those only B has. Raises
     InputError if either is not a run directory, the two are of different experiment kinds,
-    or two trials of one run share a key.
+    or (``by="trial"``) two trials of one run share a key; by object, several trials of one
+    object are represented by the best (module docstring).
     """
     if by not in KEYS:
         raise InputError(f"compare: by must be one of {', '.join(KEYS)}, not {by!r}")
@@ -110,14 +123,20 @@ def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
     if ia["experiment"] != ib["experiment"]:
         raise InputError(f"cannot compare a {ia['experiment']} run ({run_a}) with a "
                          f"{ib['experiment']} run ({run_b})")
-    ids = {}
+    ids, n = {}, {}
     for tag, run, m, t in (("a", run_a, ma, ta), ("b", run_b, mb, tb)):
-        ids[tag] = {}
+        ids[tag], n[tag] = {}, {}
         for tid in dict.fromkeys([*(m.get("trial_ids") or []), *t]):
             key = match_key(tid, by)
-            if ids[tag].setdefault(key, tid) != tid:
-                raise InputError(f"compare --by {by}: trials {ids[tag][key]} and {tid} of "
+            n[tag][key] = n[tag].get(key, 0) + 1
+            held = ids[tag].setdefault(key, tid)
+            if held == tid:
+                continue
+            if by == "trial":
+                raise InputError(f"compare --by {by}: trials {held} and {tid} of "
                                  f"{run} both match {key}")
+            if _rank(t.get(tid)) < _rank(t.get(held)):
+                ids[tag][key] = tid
     ta = {k: ta.get(tid) for k, tid in ids["a"].items()}
     tb = {k: tb.get(tid) for k, tid in ids["b"].items()}
     order = list(dict.fromkeys([*ids["a"], *ids["b"]]))
@@ -134,6 +153,7 @@ def compare_runs(run_a, run_b, metrics=METRICS, by: str = "trial") -> dict:
                           (sa == "pass", sb == "pass")]
         counts[change] += 1
         row = {"trial_id": tid, "trial_a": ids["a"].get(tid), "trial_b": ids["b"].get(tid),
+               "n_a": n["a"].get(tid, 0), "n_b": n["b"].get(tid, 0),
                "a": sa, "b": sb, "change": change,
                "reason_a": (ra or {}).get("reason"), "reason_b": (rb or {}).get("reason")}
         for k in metrics:
@@ -171,11 +191,14 @@ def _shown(cmp: dict, only_changes: bool):
 
 def _label(t: dict) -> str:
     """A row's name: its key, and where the two runs' ids differ (matched by object) the
-    grasp type number of each, ``A -> B``."""
+    grasp type number of each, ``A -> B`` (``#22 of 2``: the best of the object's 2 trials)."""
     a, b = t.get("trial_a"), t.get("trial_b")
     if not a or not b or a == b:
         return t["trial_id"]
-    return f"{t['trial_id']} (#{a.split('_', 1)[0]} -> #{b.split('_', 1)[0]})"
+
+    def num(tid, k):   # "#22", or "#22 of 2" for the best of an object's trials
+        return f"#{tid.split('_', 1)[0]}" + (f" of {k}" if k > 1 else "")
+    return f"{t['trial_id']} ({num(a, t.get('n_a', 1))} -> {num(b, t.get('n_b', 1))})"
 
 
 def _moves(cmp: dict, sep: str) -> str:
