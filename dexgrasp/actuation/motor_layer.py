@@ -147,9 +147,12 @@ class MotorLayer:
         the worm; a servo's stall torque at its supply."""
         d = self.duty_limit if duty is None else np.broadcast_to(
             np.asarray(duty, dtype=float), (16,))
-        v = self.bridge.drive_voltage(d)
-        tau = np.abs(self.motor.output_torque(v / self._r_total)) * self._stage
-        return np.where(self.is_servo, self.servo_stall, tau)
+        return np.where(self.is_servo, self.servo_stall,
+                        self._dc_stall(self.bridge.drive_voltage(d)))
+
+    def _dc_stall(self, v_drive) -> np.ndarray:
+        """DC stall torque [N m] at the actuator for drive voltage ``v_drive`` [V]."""
+        return np.abs(self.motor.output_torque(v_drive / self._r_total)) * self._stage
 
     def set_torque_limits(self, limits) -> None:
         """Per-channel drive torque limits [N m] at the actuator (16; ``inf`` or NaN: none).
@@ -206,7 +209,7 @@ class MotorLayer:
         v_drive = self.bridge.drive_voltage(duty)
         i = self.motor.current(v_drive, w_motor, self.bridge)
         # stall torque at this duty (speed 0), and the no-load speed, in actuator space
-        stall = np.abs(self.motor.output_torque(v_drive / self._r_total)) * self._stage
+        stall = self._dc_stall(v_drive)
         s = np.sign(v_drive)
         v_nl = np.where(s != 0, (v_drive - s * self._v_fric) / self._ke_ratio, 0.0)
         v_nl = np.where(np.sign(v_nl) == s, v_nl, 0.0)

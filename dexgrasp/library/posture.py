@@ -278,6 +278,7 @@ def _check_keyframes(kfs, ok) -> list:
     out: list[tuple[tuple, str]] = []
     lim = actuator_limits_deg()
     rank, seen, order = -1, set(), " -> ".join(REQUIRED_STAGES) + " [-> lift -> release]"
+    stall = actuator_stall_torque_nm()
     for i, kf in enumerate(kfs if isinstance(kfs, list) else []):
         if not isinstance(kf, dict):
             continue
@@ -298,7 +299,6 @@ def _check_keyframes(kfs, ok) -> list:
                 out.append((p, f"{v:g} deg is outside the valid range [{lim[n][0]:g}, "
                                f"{lim[n][1]:g}] deg of actuator '{n}'"))
         tl = kf.get("torque_limits_nm")
-        stall = actuator_stall_torque_nm()
         for n, v in (tl.items() if isinstance(tl, dict) else ()):
             p = ("keyframes", i, "torque_limits_nm", n)
             if n not in lim:
