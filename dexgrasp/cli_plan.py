@@ -375,9 +375,24 @@ def _number_list(text: str, option: str) -> tuple[float, ...]:
               show_default=True,
               help="A contact digit takes part when its nearest listed link is this close to "
                    "the object's surface at the grasp keyframe, outside or inside [mm].")
+@click.option("--grip-n", type=click.FloatRange(0.1, 200.0), default=None,
+              help="Also balance the pushes: normal forces summing to this [N] that cancel in "
+                   "net force and torque (the palm, when listed and within --max-gap-mm, "
+                   "pushing back as it must), held by torque limits on the squeeze keyframe "
+                   "(each actuator's share by virtual work through the contact point's "
+                   "Jacobian). Without it no limits are written and any the file had stay.")
+@click.option("--min-share", type=click.FloatRange(0.0, 1.0), default=0.25, show_default=True,
+              help="With --grip-n: each contact presses at least this fraction of an equal "
+                   "share of the grip.")
+@click.option("--from-rollout", is_flag=True,
+              help="Find the contacts where a rollout (`library check`, protocol dexgrasp) "
+                   "measured the actuators at the end of its squeeze, the digits stalled on "
+                   "the object, instead of at the grasp keyframe's targets (which may command "
+                   "them past contact); the taking-part digits' grasp targets move there.")
 @click.option("--write", is_flag=True, help="Write the re-solved squeeze into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, write, as_json):
+def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, grip_n, min_share, from_rollout,
+                 write, as_json):
     """Re-solve the squeeze of POSTURE_FILE... along the contact normals: each contact
     digit's contact point at the grasp keyframe moves DEPTH into the object along the
     object's inward normal there (least squares over the digit's actuators, the thumb's
@@ -386,17 +401,24 @@ def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, write, as_json):
     are kept. Reports per digit the link, its gap [mm], how far the step moves the point
     along the normal [mm], its direction error [deg] and the actuators whose limits bounded
     the step (the steps [deg] in --json and in the file's notes). Judge the result with
-    `dexgrasp library check`. See dexgrasp.grasping.squeeze."""
+    `dexgrasp library check`. With --grip-n each digit's normal force [N] is reported too
+    (its torque limits [N m] in --json and the notes). See dexgrasp.grasping.squeeze."""
     from dexgrasp.grasping.squeeze import normal_squeeze
-    _resolve_files(files, dst_spec, write, as_json,
-                   lambda data, dst, hc: normal_squeeze(data, dst, hc, depth_mm=depth_mm,
-                                                        max_gap_mm=max_gap_mm),
+
+    order = iter(files)        # _resolve_files solves the files in their order
+
+    def solve(data, dst, hc):
+        at = _rollout_squeeze_deg(next(order), dst) if from_rollout else None
+        return normal_squeeze(data, dst, hc, depth_mm=depth_mm, max_gap_mm=max_gap_mm,
+                              grip_n=grip_n, min_share=min_share, at_deg=at)
+    _resolve_files(files, dst_spec, write, as_json, solve,
                    lambda rows: {"digits": [r._asdict() for r in rows]},
                    lambda rows: "; ".join(
                        f"{r.digit} {r.link} gap {r.gap_mm:g} mm: {r.depth_mm:g} mm along the "
                        f"normal ({r.direction_err_deg:g} deg off)"
                        + (f", bounded by the limits of {', '.join(r.clipped)}"
                           if r.clipped else "")
+                       + ("" if r.force_n is None else f", {r.force_n:g} N")
                        for r in rows),
                    pregrasp=False)
 
@@ -588,6 +610,17 @@ def _pregrasp_text(fix) -> str:
 def _kin(spec_path):
     from dexgrasp.experiments.kinds.common import kinematics_from_config
     return kinematics_from_config({"hand": {"spec": spec_path}})
+
+
+def _rollout_squeeze_deg(path, kin) -> dict:
+    """The actuator angles [deg] a ``dexgrasp``-protocol rollout of the posture file ``path``
+    measured at the end of its squeeze (``PostureResult.squeeze_actuators_deg``)."""
+    from dexgrasp.grasping.check import check_posture
+    from dexgrasp.library.posture import load_posture
+    res = check_posture(load_posture(path), "dexgrasp", kin=kin)
+    if not res.squeeze_actuators_deg:
+        raise ValueError("the rollout recorded no actuator angles at its squeeze")
+    return dict(res.squeeze_actuators_deg)
 
 
 def _resolve_files(files, dst_spec, write, as_json, solve, to_json, to_text, header=None,

@@ -1,4 +1,6 @@
-"""dexgrasp.grasping.squeeze: the squeeze re-solved along the contact normals (kinematic)."""
+"""dexgrasp.grasping.squeeze: the squeeze re-solved along the contact normals (kinematic),
+and with ``grip_n`` the pushes balanced and held by torque limits derived by virtual work
+through the contact points' Jacobians (``plan squeeze --grip-n``)."""
 
 from __future__ import annotations
 
@@ -7,13 +9,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from dexgrasp.cli import main
 from dexgrasp.grasping.plan import effective_actuators, last_stage
-from dexgrasp.grasping.squeeze import _bounded_step, normal_squeeze
+from dexgrasp.grasping.squeeze import _bounded_step, balance_forces, normal_squeeze
 from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.hand.spec import HandSpec
 from dexgrasp.kinematics.hand import HandKinematics
+from dexgrasp.library.jsonschema import actuator_stall_torque_nm
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEC = ROOT / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml"
@@ -141,3 +146,159 @@ def test_cli_writes_the_squeeze_and_exits_2_for_a_hand_away_from_it(tmp_path, ca
     assert rc == 2
     assert "no contact digit within" in err and len(err.strip().splitlines()) == 1
     assert "Traceback" not in err
+
+
+# ---- balanced squeeze (--grip-n) ------------------------------------------------------
+
+def _unit(v):
+    v = np.asarray(v, float)
+    return v / np.linalg.norm(v)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)),
+                min_size=1, max_size=4),
+       st.floats(0.5, 50.0), st.floats(0.005, 0.05))
+def test_antipodal_pairs_balance_exactly(dirs, grip, radius):
+    """Contacts in antipodal pairs on a sphere (each pushing inwards, through its centre) can
+    cancel: the balance leaves no net force or torque, the forces sum to the grip, and each
+    is at least its minimum share."""
+    pts, nrm = [], []
+    for d in dirs:
+        u = np.asarray(d, float)
+        if np.linalg.norm(u) < 1e-3:
+            u = np.array([1.0, 0.0, 0.0])
+        u = _unit(u)
+        pts += [radius * u, -radius * u]
+        nrm += [-u, u]
+    bal = balance_forces(pts, nrm, grip, min_share=0.5)
+    assert sum(bal.forces_n) == pytest.approx(grip, rel=1e-3)
+    assert bal.net_force_n < 1e-3 * grip
+    assert bal.net_torque_nm < 1e-3 * grip * radius
+    assert min(bal.forces_n) >= 0.5 * grip / len(pts) - 1e-9
+
+
+def test_two_unequal_levers_get_equal_forces_and_a_lone_push_is_reported():
+    """Two opposed pads: equal forces whatever the hand would have pushed. Three pads on one
+    side and nothing opposite cannot cancel: the balance says so (net force = the grip)
+    instead of hiding it; a palm opposite them (passive) takes the push and it cancels."""
+    bal = balance_forces([[0, 0, 0.01], [0, 0, -0.01]], [[0, 0, -1], [0, 0, 1]], 8.0)
+    assert bal.forces_n == pytest.approx((4.0, 4.0), abs=1e-6)
+    same = [[0.01 * k, 0, 0] for k in range(3)]
+    lone = balance_forces(same, [[0, 0, 1]] * 3, 6.0)
+    assert lone.net_force_n == pytest.approx(6.0, rel=1e-3)
+    palm = balance_forces(same, [[0, 0, 1]] * 3, 6.0,
+                          passive=[([0.01, 0, 0.02], [0, 0, -1])])
+    assert palm.net_force_n < 1e-3 and palm.passive_n[0] == pytest.approx(6.0, rel=1e-3)
+    with pytest.raises(ValueError, match="grip_n > 0"):
+        balance_forces(same, [[0, 0, 1]] * 3, 0.0)
+
+
+def _contact_point_palm(kin, A_deg, link, p_link_mm):
+    A = np.radians([A_deg[n] for n in ACTUATOR_NAMES])   # a central step may pass a limit
+    T = kin.forward(kin.actuators_to_joints(A, check=False))[link]
+    return T[:3, :3] @ (np.asarray(p_link_mm) * 1e-3) + T[:3, 3]
+
+
+def test_limits_are_the_virtual_work_of_each_share(kin):
+    """Each DC actuator's limit is |f (dp/da . n)| (within its floor and its stall), checked
+    against a central difference of the full forward kinematics (not the solver's forward
+    difference), and no limit passes the channel's stall torque; servos get none."""
+    data = yaml.safe_load(PRISM.read_text())
+    new, rows = normal_squeeze(data, kin, depth_mm=2.0, max_gap_mm=5.0, grip_n=10.0,
+                               floor_nm=0.02)
+    kf = new["keyframes"][last_stage(new["keyframes"], "squeeze")]
+    limits = kf["torque_limits_nm"]
+    stall = actuator_stall_torque_nm()
+    assert sum(r.force_n for r in rows) == pytest.approx(10.0, abs=0.01)
+    assert not any(n.endswith("_abd") for n in limits)
+    g = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "grasp")]
+    h = 0.05                                  # deg
+    checked = 0
+    for r in rows:
+        n = np.asarray(r.normal_palm)
+        for name, lim in r.limits_nm.items():
+            assert limits[name] == lim and 0.02 <= lim <= stall[name]
+            up, dn = dict(g), dict(g)
+            up[name] += h
+            dn[name] -= h
+            lever = float((_contact_point_palm(kin, up, r.link, r.point_link_mm)
+                           - _contact_point_palm(kin, dn, r.link, r.point_link_mm)) @ n) \
+                / np.radians(2 * h)
+            want = abs(r.force_n * lever)
+            if 0.03 < want < 0.95 * stall[name]:      # away from the floor and the cap
+                assert lim == pytest.approx(want, rel=0.02, abs=0.002), (name, lever)
+                checked += 1
+    assert checked >= 3
+
+
+def test_without_a_grip_the_file_keeps_its_limits(kin):
+    data = yaml.safe_load(PRISM.read_text())
+    si = last_stage(data["keyframes"], "squeeze")
+    data["keyframes"][si]["torque_limits_nm"] = {"index_mcp": 0.1}
+    new, rows = normal_squeeze(data, kin, depth_mm=2.0, max_gap_mm=5.0)
+    assert new["keyframes"][si]["torque_limits_nm"] == {"index_mcp": 0.1}
+    assert all(r.force_n is None for r in rows)
+    new, _ = normal_squeeze(data, kin, depth_mm=2.0, max_gap_mm=5.0, grip_n=5.0)
+    assert set(new["keyframes"][si]["torque_limits_nm"]) > {"index_mcp", "thumb_cmc"}
+
+
+def test_contacts_found_at_measured_angles_move_the_grasp_targets_there(kin):
+    """``at_deg`` (what a rollout measured at its squeeze): the taking-part digits' grasp
+    targets become those angles and the squeeze steps start from them; the digits that take
+    no part keep their targets."""
+    data = yaml.safe_load(PRISM.read_text())
+    gi = last_stage(data["keyframes"], "grasp")
+    g = effective_actuators(data["keyframes"])[gi]
+    at = {n: v - (3.0 if n.endswith(("_mcp", "_pip")) else 0.0) for n, v in g.items()}
+    new, rows = normal_squeeze(data, kin, depth_mm=1.0, max_gap_mm=8.0, at_deg=at)
+    moved = {k for r in rows for k in r.steps_deg}
+    gk = new["keyframes"][gi]["actuators_deg"]
+    sq = new["keyframes"][last_stage(new["keyframes"], "squeeze")]["actuators_deg"]
+    for r in rows:
+        for name, step in r.steps_deg.items():
+            assert gk[name] == pytest.approx(at[name], abs=0.01)
+            assert sq[name] == pytest.approx(at[name] + step, abs=0.011)
+    for name in set(data["keyframes"][gi]["actuators_deg"]) - moved:
+        assert gk[name] == data["keyframes"][gi]["actuators_deg"][name]
+
+
+def test_cli_grip_writes_valid_limits_from_a_rollout(tmp_path, capsys):
+    """End to end: `plan squeeze --grip-n --from-rollout --write` runs the posture, finds the
+    contacts where the digits stalled, writes limits the validator accepts and says so in
+    the notes; a bad grip is a usage error (exit 2)."""
+    f = tmp_path / PRISM.name
+    f.write_text(PRISM.read_text())
+    rc = main(["plan", "squeeze", "--spec", str(SPEC), "--depth-mm", "4", "--grip-n", "20",
+               "--from-rollout", "--write", str(f)])
+    out, err = capsys.readouterr()
+    assert rc == 0, err
+    assert "(written)" in out and " N" in out
+    data = yaml.safe_load(f.read_text())
+    kf = data["keyframes"][last_stage(data["keyframes"], "squeeze")]
+    assert kf["torque_limits_nm"]
+    assert "--grip-n 20" in " ".join(data["notes"].split())
+    assert main(["library", "validate", str(f)]) == 0
+    capsys.readouterr()
+    assert main(["plan", "squeeze", "--grip-n", "-1", str(f)]) == 2
+    _, err = capsys.readouterr()
+    assert "--grip-n" in err and "Traceback" not in err
+
+
+def test_the_tuners_balanced_candidate(kin):
+    """`plan tune`'s balanced-squeeze candidate is `plan squeeze --grip-n --min-share 1` from
+    the measured angles: equal shares, limits on the squeeze keyframe, grasp targets at the
+    angles; a palm shift that takes every digit out of reach keeps the squeeze instead of
+    failing the search."""
+    from dexgrasp.grasping.plan import Candidate, apply_candidate
+    data = yaml.safe_load(PRISM.read_text())
+    gi = last_stage(data["keyframes"], "grasp")
+    g = effective_actuators(data["keyframes"])[gi]
+    at = tuple((n, float(v)) for n, v in g.items())
+    out = apply_candidate(data, Candidate(grip_n=10.0, grip_at=at), kin)
+    sq = out["keyframes"][last_stage(out["keyframes"], "squeeze")]
+    assert sq["torque_limits_nm"]
+    assert "balanced at 10 N" in Candidate(grip_n=10.0, grip_at=at).label()
+    far = apply_candidate(data, Candidate(offset_mm=(-100.0, 0.0, 0.0), grip_n=10.0,
+                                          grip_at=at), kin)
+    assert "torque_limits_nm" not in far["keyframes"][last_stage(far["keyframes"], "squeeze")]

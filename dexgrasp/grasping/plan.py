@@ -35,6 +35,12 @@
   python-fcl self-collision between their phalanges at the grasped state) turn apart by their
   abduction servos in every keyframe, the radial one of each pair radially and the ulnar one
   ulnarly (a finger between two such pairs stays), within limits;
+- ``grip_n`` / ``grip_at`` (balanced squeeze): the squeeze re-solved by
+  :func:`dexgrasp.grasping.squeeze.normal_squeeze` from where the digits stalled in an
+  earlier rollout (``grip_at``, ``PostureResult.squeeze_actuators_deg``): each contact point
+  4 mm along the object's inward normal, every digit pressing an equal share of ``grip_n``
+  [N] as nearly as a zero net force and torque allow, held by torque limits derived by
+  virtual work (``dexgrasp plan squeeze --grip-n N --from-rollout --min-share 1``);
 - ``clear``: the approach cleared first by :func:`dexgrasp.grasping.approach.clear_approach`
   (``dexgrasp plan approach --retreat``): digits that would press the object on the way in are
   opened in the pregrasp, a palm inside the object moved back. Tried right after the file
@@ -44,6 +50,7 @@ Friction, gains, masses and the world are untouched: every candidate is judged b
 protocol (default ``dexgrasp``) as the final check. The search is deterministic for a seed: the
 file as it is; the file with its approach cleared, if the approach pressed the object; then
 the contact-relative squeeze (10 and 5 deg past the stall) if any digit stalled on the object;
+the balanced squeeze (grips 15 and 6 N) from the same stall angles;
 then what its own failure points at: the digits that do not touch closed 8 and
 16 deg further, neighbouring fingers that press on each other spread 4 and 8 deg apart, a
 palm that does not touch moved 2 and 4 mm palmar (towards the object), and,
@@ -118,6 +125,10 @@ class Candidate:
     #: neighbouring fingers ``(radial, ulnar)`` turned ``spread_deg`` apart by abduction
     spread_deg: float = 0.0
     spread_pairs: tuple[tuple[str, str], ...] = ()
+    #: balanced squeeze: total normal force [N] and the actuator angles ``(name, deg)`` the
+    #: contacts are found at (all 16, measured at the end of an earlier rollout's squeeze)
+    grip_n: float = 0.0
+    grip_at: tuple[tuple[str, float], ...] = ()
 
     def label(self) -> str:
         s = "file" if self.squeeze_deg is None else f"{self.squeeze_deg:g}"
@@ -127,7 +138,8 @@ class Candidate:
                 f"{', thumb held at its grasp target' if self.thumb_post else ''}"
                 f"{_reach_label(self)}"
                 f"{', approach cleared' if self.clear else ''}"
-                f"{_stall_label(self)}{_spread_label(self)}")
+                f"{_stall_label(self)}{_spread_label(self)}"
+                f"{f', squeeze balanced at {self.grip_n:g} N' if self.grip_n else ''}")
 
 
 def _spread_label(c: Candidate) -> str:
@@ -268,6 +280,14 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
     # short digit that stalled (on a neighbour, say) must still close further
     if cand.reach_deg and cand.reach_digits:
         _reach(out, cand)
+    if cand.grip_n and cand.grip_at:      # last: it re-solves the squeeze keyframe
+        from dexgrasp.grasping.squeeze import normal_squeeze
+        try:
+            out, _ = normal_squeeze(out, kin or _default_kin(), depth_mm=_GRIP_DEPTH_MM,
+                                    grip_n=cand.grip_n, min_share=1.0, max_gap_mm=5.0,
+                                    at_deg=dict(cand.grip_at))
+        except ValueError:   # a later knob (a palm shift) took every digit out of reach:
+            pass             # the candidate keeps the squeeze the other knobs gave it
     if out["keyframes"][0] != data["keyframes"][0]:   # the rollout teleports the hand there
         from dexgrasp.grasping.pregrasp import clear_pregrasp
         out, _ = clear_pregrasp(out, kin=kin)
@@ -290,6 +310,27 @@ def _rebase_on_stall(out: dict, data: dict, cand: Candidate) -> None:
         g[n] = round(at, 2)
         sq[n] = round(float(np.clip(at + dirs.get(n, 1.0) * cand.stall_squeeze_deg, *lim[n])),
                       2)
+
+
+#: the balanced squeeze's depth along the normals [mm] and its grips [N], in the order tried
+_GRIP_DEPTH_MM = 4.0
+_GRIPS_N = (15.0, 6.0)
+
+
+def _grip_at(ev, cand) -> tuple[tuple[str, float], ...]:
+    """All 16 actuator angles [deg] measured at the end of ``cand``'s screened squeeze, if
+    the balanced squeeze can be solved there (some contact digit within reach), else ``()``."""
+    at = getattr(ev.results.get(cand), "squeeze_actuators_deg", None)
+    if not at:
+        return ()
+    grip_at = tuple((n, round(float(v), 3)) for n, v in at.items())
+    from dexgrasp.grasping.squeeze import normal_squeeze
+    try:
+        normal_squeeze(apply_candidate(ev.data, cand, ev.kin), ev.kin, depth_mm=_GRIP_DEPTH_MM,
+                       grip_n=_GRIPS_N[0], min_share=1.0, max_gap_mm=5.0, at_deg=dict(at))
+    except ValueError:            # no contact digit near the object there
+        return ()
+    return grip_at
 
 
 #: an actuator whose measured angle at the end of the squeeze is this far short of its target
@@ -653,6 +694,11 @@ def tune_posture(path, *, protocol: str = "dexgrasp", budget: int = 16, seed: in
     for deg in (_STALL_SQUEEZE_DEG, _STALL_SQUEEZE_DEG / 2):
         if stall:
             done = done or trial(replace(best, stall_deg=stall, stall_squeeze_deg=deg))
+    # the pushes balanced and held by torque limits, from where the digits stalled
+    grip_at = () if done else _grip_at(ev, Candidate(clear=best.clear))
+    for g in _GRIPS_N:
+        if grip_at:
+            done = done or trial(Candidate(clear=best.clear, grip_n=g, grip_at=grip_at))
     # the file's own failure: digits that do not touch close further; an object the
     # digits push away (net force at release) is placed where they push it
     short = _short_digits(ev, best)

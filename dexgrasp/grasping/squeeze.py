@@ -28,6 +28,29 @@ is moved a set depth along the object's inward normal and the joint targets solv
    problem (the digit's other actuators make up what they can) and the actuators held at a
    limit are reported. Every other actuator of the squeeze and every other keyframe is kept.
 
+With ``grip_n`` (``--grip-n``) the squeeze also says how hard each digit presses, as torque
+limits (``torque_limits_nm``, :meth:`dexgrasp.actuation.motor_layer.MotorLayer.set_torque_limits`)
+derived from the contacts rather than searched (:func:`balance_forces`):
+
+4. Normal-force magnitudes ``f_c`` [N] for the contacts that sum to ``grip_n`` and whose
+   forces ``f_c n_c`` cancel, in net force and in net torque about the contacts' centroid, as
+   nearly as the contacts allow (bounded least squares; every contact at least
+   ``min_share`` of an equal share, so that none is balanced away to zero). One contact per
+   digit, step 1's (on the opposed #5 Light Tool, adding each digit's other listed links
+   within ``max_gap_mm`` balanced the plan to 0.02 N, but the phalanges' shares cancel at
+   the actuators they share, whose limits then fell to the floor, and the handle was held
+   far worse: 7.8-9.1 mm against 0.4 mm). A palm listed by
+   an expected-contact group and within ``max_gap_mm`` takes part as a passive contact: it
+   pushes back with whatever force the balance asks of it (>= 0), which is how a power grasp
+   is balanced (the fingers pull the object into the palm).
+5. Each DC actuator of a digit gets the torque that holds its contacts' shares by virtual
+   work, ``tau_a = sum_c f_c (J_ac . n_c)`` [N m] (``J_ac`` contact point c's Jacobian column
+   for that actuator [m/rad]): its magnitude, at least ``floor_nm`` (an actuator that barely moves
+   the point along the normal is held gently, so it cannot push the object sideways) and at
+   most the channel's full-duty stall torque. The squeeze's targets (step 3) lie past
+   contact, so each actuator stalls at its limit: the digits press with the balanced forces
+   instead of with whatever their tracking errors give. Servos take no limit.
+
 Frames: the palm frame for the Jacobian and the normals, ``hand_pose`` the palm in the object
 frame; files in millimetres and degrees, metres and radians inside.
 """
@@ -41,7 +64,7 @@ import numpy as np
 
 from dexgrasp.hand.names import ACTUATOR_NAMES
 
-__all__ = ["DigitSqueeze", "normal_squeeze"]
+__all__ = ["DigitSqueeze", "ForceBalance", "balance_forces", "normal_squeeze"]
 
 
 class DigitSqueeze(NamedTuple):
@@ -61,6 +84,48 @@ class DigitSqueeze(NamedTuple):
     direction_err_deg: float
     depth_mm: float
     clipped: tuple
+    force_n: float | None = None          # the balanced normal force (``grip_n``) [N]
+    limits_nm: dict | None = None         # the torque limits written for it [N m]
+
+
+class ForceBalance(NamedTuple):
+    """:func:`balance_forces`'s answer: the active contacts' normal forces [N], the passive
+    contacts' [N], and what is left unbalanced: net force [N] and net torque [N m] about the
+    contacts' centroid."""
+
+    forces_n: tuple
+    passive_n: tuple
+    net_force_n: float
+    net_torque_nm: float
+
+
+def balance_forces(points, normals, grip_n: float, *, passive=(), min_share: float = 0.25
+                   ) -> ForceBalance:
+    """Normal-force magnitudes for contacts at ``points`` [m] pushing along the inward unit
+    ``normals`` (one frame), summing to ``grip_n`` [N], whose net force and net torque about
+    the centroid of all contacts are least (bounded least squares, torques scaled by the
+    contacts' spread so both are in newtons); each at least ``min_share * grip_n / n``.
+    ``passive``: ``(point, normal)`` pairs of unactuated contacts (the palm), each free to push
+    with any force >= 0 and not counted in ``grip_n``."""
+    from scipy.optimize import lsq_linear
+    pts = [np.asarray(p, float) for p in points] + [np.asarray(p, float) for p, _ in passive]
+    nrm = [np.asarray(n, float) for n in normals] + [np.asarray(n, float) for _, n in passive]
+    na, n_all = len(points), len(pts)
+    if na == 0 or not grip_n > 0:
+        raise ValueError("balance_forces needs at least one active contact and grip_n > 0")
+    c = np.mean(pts, axis=0)
+    spread = max(max(float(np.linalg.norm(p - c)) for p in pts), 1e-3)
+    F = np.column_stack(nrm)
+    M = np.column_stack([np.cross(p - c, n) for p, n in zip(pts, nrm, strict=True)])
+    w = 1e3            # the sum is a constraint in all but name (and is made exact below)
+    A = np.vstack([F, M / spread, w * np.r_[np.ones(na), np.zeros(n_all - na)][None, :]])
+    b = np.r_[np.zeros(6), w * grip_n]
+    lo = np.r_[np.full(na, min_share * grip_n / na), np.zeros(n_all - na)]
+    hi = np.r_[np.full(na, grip_n), np.full(n_all - na, np.inf)]
+    f = lsq_linear(A, b, bounds=(lo, np.maximum(hi, lo + 1e-9)), method="bvls").x
+    f = f * (grip_n / float(np.sum(f[:na])))      # homogeneous: scaled, still balanced
+    return ForceBalance(tuple(float(v) for v in f[:na]), tuple(float(v) for v in f[na:]),
+                        float(np.linalg.norm(F @ f)), float(np.linalg.norm(M @ f)))
 
 
 def _bounded_step(J, target, names, start_deg, lim) -> tuple[np.ndarray, list[str]]:
@@ -82,11 +147,19 @@ def _bounded_step(J, target, names, start_deg, lim) -> tuple[np.ndarray, list[st
 
 
 def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
-                   max_gap_mm: float = 3.0) -> tuple[dict, list[DigitSqueeze]]:
+                   max_gap_mm: float = 3.0, grip_n: float | None = None,
+                   min_share: float = 0.25, floor_nm: float = 0.02,
+                   at_deg: dict | None = None) -> tuple[dict, list[DigitSqueeze]]:
     """``data`` with its last squeeze keyframe re-solved so each contact digit's contact point
-    moves ``depth_mm`` into the object along its inward normal (module docstring). Returns
-    ``(new data, [DigitSqueeze, ...])``; raises ValueError when the posture has no squeeze
-    keyframe or no contact digit lies within ``max_gap_mm`` of the object."""
+    moves ``depth_mm`` into the object along its inward normal (module docstring); with
+    ``grip_n`` [N] the squeeze keyframe also gets the balanced torque limits of steps 4-5
+    (replacing any it had). ``at_deg``: the actuator angles [deg] to find the contacts at
+    instead of the grasp keyframe's targets, the angles a rollout measured at the end of its
+    squeeze (``PostureResult.squeeze_actuators_deg``: the digits stalled on the object, which
+    a grasp keyframe commanding them past contact does not say); the taking-part digits' grasp
+    targets move there and their squeeze steps start from there. Returns ``(new data,
+    [DigitSqueeze, ...])``; raises ValueError when the posture has no squeeze keyframe or no
+    contact digit lies within ``max_gap_mm`` of the object."""
     from dexgrasp.grasping.thumb import _FLEXION, THUMB_ACTS, _point_jacobian, _setup
     from dexgrasp.grasping.wrap import _Object
     if not depth_mm > 0:
@@ -96,7 +169,9 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
         raise ValueError("the posture needs a grasp keyframe followed by a squeeze keyframe")
     obj = _Object(data["object"], hc)
     T_po = np.linalg.inv(T_op)
-    A = np.radians([eff[gi][n] for n in ACTUATOR_NAMES])
+    base = dict(eff[gi]) if at_deg is None else {   # a measured angle can pass a limit a hair
+        n: float(np.clip(at_deg[n], *lim[n])) for n in ACTUATOR_NAMES}
+    A = np.radians([base[n] for n in ACTUATOR_NAMES])
     P = kin.forward_actuators(A)
     per_digit: dict[str, list[str]] = {}
     for g in data["expected_contacts"]:
@@ -106,7 +181,7 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
                 per_digit[d].append(ln)
     out = copy.deepcopy(data)
     vals = dict(out["keyframes"][si]["actuators_deg"])
-    rows = []
+    rows, contacts = [], []
     for d, links in per_digit.items():
         gaps = {ln: obj.distance(ln, T_op @ P[ln]) for ln in links}
         ln = min(gaps, key=gaps.get)
@@ -121,9 +196,15 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
         n = T_po[:3, :3] @ np.asarray(n_obj, float)
         n /= np.linalg.norm(n)
         applied, clipped = _bounded_step(J, n * depth_mm * 1e-3, names,
-                                         [eff[gi][nm] for nm in names], lim)
+                                         [base[nm] for nm in names], lim)
         for k, name in enumerate(names):
-            vals[name] = round(eff[gi][name] + float(np.degrees(applied[k])), 2)
+            vals[name] = round(base[name] + float(np.degrees(applied[k])), 2)
+            if at_deg is not None:     # the grasp keyframe brings the digit to its contact
+                out["keyframes"][gi]["actuators_deg"][name] = round(base[name], 2)
+        # one contact per digit: its nearest link's (a digit wrapped round a handle touches
+        # with two or three phalanges, but their shares' torques cancel at the shared
+        # actuators, which then get limits the physics does not hold with)
+        contacts.append(([(T_po[:3, :3] @ q_obj + T_po[:3, 3], n, J)], names))
         move = J @ applied
         norm = float(np.linalg.norm(move))
         err = (float(np.degrees(np.arccos(np.clip(move @ n / norm, -1.0, 1.0))))
@@ -140,15 +221,64 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
                          "at the grasp keyframe, outside or inside it (nothing to squeeze "
                          "along a normal)")
     out["keyframes"][si]["actuators_deg"] = vals
+    bal = None
+    if grip_n is not None:
+        rows, bal = _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n,
+                                     min_share, floor_nm, max_gap_mm)
     how = "; ".join(f"{r.digit} ({r.link}, gap {r.gap_mm:g} mm): "
                     + ", ".join(f"{k} {v:+g}" for k, v in r.steps_deg.items())
                     + f" deg, {r.depth_mm:g} mm along the normal"
                     + (f", bounded by the limits of {', '.join(r.clipped)}"
                        if r.clipped else "")
+                    + ("" if r.force_n is None else
+                       f", {r.force_n:.2f} N (limits "
+                       + ", ".join(f"{k} {v:g}" for k, v in r.limits_nm.items()) + " N m)")
                     for r in rows)
-    note = (f"Squeeze re-solved by `dexgrasp plan squeeze --depth-mm {depth_mm:g}` "
-            f"(each contact point {depth_mm:g} mm along the object's inward normal past the "
-            f"grasp, least squares over the digit's actuators): {how}.")
+    grip = "" if bal is None else (
+        f" --grip-n {grip_n:g}` (and the pushes balanced: normal forces summing to "
+        f"{grip_n:g} N, net {bal.net_force_n:.2f} N and {bal.net_torque_nm * 1e3:.1f} N mm "
+        f"left" + (f", the palm pushing back {sum(bal.passive_n):.2f} N" if bal.passive_n
+                   else "") + ", held by torque limits")
+    note = (f"Squeeze re-solved by `dexgrasp plan squeeze --depth-mm {depth_mm:g}"
+            f"{grip or '`'} (each contact point {depth_mm:g} mm along the object's inward "
+            f"normal past the grasp, least squares over the digit's actuators): {how}.")
     prev = str(data.get("notes", "")).strip()
     out["notes"] = f"{prev} {note}".strip()
     return out, rows
+
+
+def _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n, min_share, floor_nm,
+                     max_gap_mm):
+    """Steps 4-5 of the module docstring on ``out``'s squeeze keyframe ``si`` in place:
+    returns the rows with their forces and limits, and the :class:`ForceBalance`."""
+    from dexgrasp.library.jsonschema import actuator_stall_torque_nm
+    stall = actuator_stall_torque_nm()
+    T_po = np.linalg.inv(T_op)
+    passive = []
+    if any("palm" in g["links"] for g in out["expected_contacts"]):
+        gap = obj.distance("palm", T_op @ P["palm"])
+        if abs(gap) <= max_gap_mm * 1e-3:
+            q, n = obj.witness("palm", T_op @ P["palm"])
+            n = T_po[:3, :3] @ np.asarray(n, float)
+            passive.append((T_po[:3, :3] @ q + T_po[:3, 3], n / np.linalg.norm(n)))
+    flat = [c for here, _ in contacts for c in here]
+    bal = balance_forces([c[0] for c in flat], [c[1] for c in flat], grip_n,
+                         passive=passive, min_share=min_share)
+    kf = out["keyframes"][si]
+    limits = {}
+    new_rows = []
+    forces = iter(bal.forces_n)
+    for r, (here, names) in zip(rows, contacts, strict=True):
+        fs = [next(forces) for _ in here]
+        lim = {}
+        for k, name in enumerate(names):
+            if name not in stall:          # a servo: no torque limit
+                continue
+            tau = abs(sum(f * float(J[:, k] @ n) for f, (_p, n, J) in zip(fs, here,
+                                                                         strict=True)))
+            cap = np.floor(stall[name] * 1e3) / 1e3    # rounded, still within the stall
+            lim[name] = round(float(np.clip(tau, floor_nm, cap)), 3)
+        limits.update(lim)
+        new_rows.append(r._replace(force_n=round(sum(fs), 3), limits_nm=lim))
+    kf["torque_limits_nm"] = limits
+    return new_rows, bal
