@@ -32,21 +32,21 @@ With ``grip_n`` (``--grip-n``) the squeeze also says how hard each digit presses
 limits (``torque_limits_nm``, :meth:`dexgrasp.actuation.motor_layer.MotorLayer.set_torque_limits`)
 derived from the contacts rather than searched (:func:`balance_forces`):
 
-4. Normal-force magnitudes ``f_c`` [N] for the contacts that sum to ``grip_n`` and whose
-   forces ``f_c n_c`` cancel, in net force and in net torque about the contacts' centroid, as
-   nearly as the contacts allow (bounded least squares; every contact at least
-   ``min_share`` of an equal share, so that none is balanced away to zero). One contact per
-   digit, step 1's (on the opposed #5 Light Tool, adding each digit's other listed links
-   within ``max_gap_mm`` balanced the plan to 0.02 N, but the phalanges' shares cancel at
-   the actuators they share, whose limits then fell to the floor, and the handle was held
-   far worse: 7.8-9.1 mm against 0.4 mm). A palm listed by
-   an expected-contact group and within ``max_gap_mm`` takes part as a passive contact: it
-   pushes back with whatever force the balance asks of it (>= 0), which is how a power grasp
-   is balanced (the fingers pull the object into the palm).
-5. Each DC actuator of a digit gets the torque that holds its contacts' shares by virtual
-   work, ``tau_a = sum_c f_c (J_ac . n_c)`` [N m] (``J_ac`` contact point c's Jacobian column
-   for that actuator [m/rad]): its magnitude, at least ``floor_nm`` (an actuator that barely moves
-   the point along the normal is held gently, so it cannot push the object sideways) and at
+4. Normal-force magnitudes ``f_d`` [N], one per digit at its contact point of step 1, that
+   sum to ``grip_n`` and whose forces ``f_d n_d`` cancel in net force and in net torque about
+   the contacts' centroid as nearly as the contacts allow (bounded least squares; each at
+   least ``min_share`` of an equal share, so that none is balanced away to zero). A palm
+   that an expected-contact group lists and that lies within ``max_gap_mm`` takes part as a
+   passive contact: it pushes back with whatever force the balance asks of it (>= 0), as a
+   power grasp is balanced (the fingers pull the object into the palm). One contact per
+   digit: on the opposed #5 Light Tool, adding each digit's other listed links within
+   ``max_gap_mm`` balanced the plan to 0.02 N, but the phalanges' shares cancel at the
+   actuators they share, whose limits then fell to the floor, and the handle was held far
+   worse (7.8-9.1 mm against 0.4 mm).
+5. Each DC actuator of a digit gets the torque that holds its share by virtual work,
+   ``tau_a = f_d (J_a . n_d)`` [N m] (``J_a`` the contact point's Jacobian column for that
+   actuator [m/rad]): its magnitude, at least ``floor_nm`` (an actuator that barely moves the
+   point along the normal is held gently, so it cannot push the object sideways) and at
    most the channel's full-duty stall torque. The squeeze's targets (step 3) lie past
    contact, so each actuator stalls at its limit: the digits press with the balanced forces
    instead of with whatever their tracking errors give. Servos take no limit.
@@ -201,10 +201,7 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
             vals[name] = round(base[name] + float(np.degrees(applied[k])), 2)
             if at_deg is not None:     # the grasp keyframe brings the digit to its contact
                 out["keyframes"][gi]["actuators_deg"][name] = round(base[name], 2)
-        # one contact per digit: its nearest link's (a digit wrapped round a handle touches
-        # with two or three phalanges, but their shares' torques cancel at the shared
-        # actuators, which then get limits the physics does not hold with)
-        contacts.append(([(T_po[:3, :3] @ q_obj + T_po[:3, 3], n, J)], names))
+        contacts.append((T_po[:3, :3] @ q_obj + T_po[:3, 3], n, J, names))  # for step 4
         move = J @ applied
         norm = float(np.linalg.norm(move))
         err = (float(np.degrees(np.arccos(np.clip(move @ n / norm, -1.0, 1.0))))
@@ -234,14 +231,15 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
                        f", {r.force_n:.2f} N (limits "
                        + ", ".join(f"{k} {v:g}" for k, v in r.limits_nm.items()) + " N m)")
                     for r in rows)
+    flags = f"--depth-mm {depth_mm:g}" + ("" if bal is None else f" --grip-n {grip_n:g}")
     grip = "" if bal is None else (
-        f" --grip-n {grip_n:g}` (and the pushes balanced: normal forces summing to "
-        f"{grip_n:g} N, net {bal.net_force_n:.2f} N and {bal.net_torque_nm * 1e3:.1f} N mm "
-        f"left" + (f", the palm pushing back {sum(bal.passive_n):.2f} N" if bal.passive_n
-                   else "") + ", held by torque limits")
-    note = (f"Squeeze re-solved by `dexgrasp plan squeeze --depth-mm {depth_mm:g}"
-            f"{grip or '`'} (each contact point {depth_mm:g} mm along the object's inward "
-            f"normal past the grasp, least squares over the digit's actuators): {how}.")
+        f"; the pushes balanced, normal forces summing to {grip_n:g} N with "
+        f"{bal.net_force_n:.2f} N and {bal.net_torque_nm * 1e3:.1f} N mm left over"
+        + (f" and the palm pushing back {sum(bal.passive_n):.2f} N" if bal.passive_n
+           else "") + ", each held by torque limits")
+    note = (f"Squeeze re-solved by `dexgrasp plan squeeze {flags}` (each contact point "
+            f"{depth_mm:g} mm along the object's inward normal past the grasp, least squares "
+            f"over the digit's actuators{grip}): {how}.")
     prev = str(data.get("notes", "")).strip()
     out["notes"] = f"{prev} {note}".strip()
     return out, rows
@@ -261,24 +259,18 @@ def _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n, min_share, f
             q, n = obj.witness("palm", T_op @ P["palm"])
             n = T_po[:3, :3] @ np.asarray(n, float)
             passive.append((T_po[:3, :3] @ q + T_po[:3, 3], n / np.linalg.norm(n)))
-    flat = [c for here, _ in contacts for c in here]
-    bal = balance_forces([c[0] for c in flat], [c[1] for c in flat], grip_n,
+    bal = balance_forces([c[0] for c in contacts], [c[1] for c in contacts], grip_n,
                          passive=passive, min_share=min_share)
-    kf = out["keyframes"][si]
     limits = {}
     new_rows = []
-    forces = iter(bal.forces_n)
-    for r, (here, names) in zip(rows, contacts, strict=True):
-        fs = [next(forces) for _ in here]
+    for r, (_p, n, J, names), f in zip(rows, contacts, bal.forces_n, strict=True):
         lim = {}
         for k, name in enumerate(names):
             if name not in stall:          # a servo: no torque limit
                 continue
-            tau = abs(sum(f * float(J[:, k] @ n) for f, (_p, n, J) in zip(fs, here,
-                                                                         strict=True)))
             cap = np.floor(stall[name] * 1e3) / 1e3    # rounded, still within the stall
-            lim[name] = round(float(np.clip(tau, floor_nm, cap)), 3)
+            lim[name] = round(float(np.clip(abs(f * float(J[:, k] @ n)), floor_nm, cap)), 3)
         limits.update(lim)
-        new_rows.append(r._replace(force_n=round(sum(fs), 3), limits_nm=lim))
-    kf["torque_limits_nm"] = limits
+        new_rows.append(r._replace(force_n=round(f, 3), limits_nm=lim))
+    out["keyframes"][si]["torque_limits_nm"] = limits
     return new_rows, bal
