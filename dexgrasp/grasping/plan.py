@@ -281,11 +281,9 @@ def apply_candidate(data: dict, cand: Candidate, kin=None) -> dict:
     if cand.reach_deg and cand.reach_digits:
         _reach(out, cand)
     if cand.grip_n and cand.grip_at:      # last: it re-solves the squeeze keyframe
-        from dexgrasp.grasping.squeeze import normal_squeeze
         try:
-            out, _ = normal_squeeze(out, kin or _default_kin(), depth_mm=_GRIP_DEPTH_MM,
-                                    grip_n=cand.grip_n, min_share=1.0, max_gap_mm=5.0,
-                                    at_deg=dict(cand.grip_at))
+            out = _balanced_squeeze(out, kin or _default_kin(), cand.grip_n,
+                                    dict(cand.grip_at))
         except ValueError:   # a later knob (a palm shift) took every digit out of reach:
             pass             # the candidate keeps the squeeze the other knobs gave it
     if out["keyframes"][0] != data["keyframes"][0]:   # the rollout teleports the hand there
@@ -312,9 +310,17 @@ def _rebase_on_stall(out: dict, data: dict, cand: Candidate) -> None:
                       2)
 
 
-#: the balanced squeeze's depth along the normals [mm] and its grips [N], in the order tried
-_GRIP_DEPTH_MM = 4.0
+#: the balanced squeeze's grips [N], in the order tried
 _GRIPS_N = (15.0, 6.0)
+
+
+def _balanced_squeeze(data: dict, kin, grip_n: float, at_deg: dict) -> dict:
+    """The ``grip_n`` knob: ``dexgrasp plan squeeze --grip-n GRIP --from-rollout --min-share 1
+    --depth-mm 4 --max-gap-mm 5`` on ``data``, the contacts found at ``at_deg`` [deg]; raises
+    ValueError when no contact digit is within reach there."""
+    from dexgrasp.grasping.squeeze import normal_squeeze
+    return normal_squeeze(data, kin, depth_mm=4.0, grip_n=grip_n, min_share=1.0,
+                          max_gap_mm=5.0, at_deg=at_deg)[0]
 
 
 def _grip_at(ev, cand) -> tuple[tuple[str, float], ...]:
@@ -324,10 +330,9 @@ def _grip_at(ev, cand) -> tuple[tuple[str, float], ...]:
     if not at:
         return ()
     grip_at = tuple((n, round(float(v), 3)) for n, v in at.items())
-    from dexgrasp.grasping.squeeze import normal_squeeze
     try:
-        normal_squeeze(apply_candidate(ev.data, cand, ev.kin), ev.kin, depth_mm=_GRIP_DEPTH_MM,
-                       grip_n=_GRIPS_N[0], min_share=1.0, max_gap_mm=5.0, at_deg=dict(at))
+        _balanced_squeeze(apply_candidate(ev.data, cand, ev.kin), ev.kin, _GRIPS_N[0],
+                          dict(grip_at))
     except ValueError:            # no contact digit near the object there
         return ()
     return grip_at
