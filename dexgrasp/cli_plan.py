@@ -11,6 +11,7 @@ import click
 from dexgrasp.grasping.approach import DEFAULT_MARGIN_MM, PALM_MARGIN_MM
 from dexgrasp.grasping.pregrasp import DEFAULT_CLEARANCE_MM
 from dexgrasp.grasping.protocol import PROTOCOLS
+from dexgrasp.hand.names import ACTUATOR_NAMES
 
 __all__ = ["plan_group"]
 
@@ -315,9 +316,13 @@ def plan_thumb(files, src_spec, seat, standoff_mm, squeeze_deg, dst_spec, seed, 
                    "phalanx (index_middle, thumb_proximal, ...), FACE palmar, dorsal, radial "
                    "or ulnar (e.g. index_middle:radial for a lateral pinch). Repeatable, one "
                    "per digit.")
+@click.option("--hold", "holds", multiple=True, metavar="ACTUATOR=DEG",
+              help="Hold this actuator of a contact digit at DEG [deg] in every keyframe "
+                   "instead of solving it (e.g. the fingers' abductions kept apart: "
+                   "--hold index_abd=4 --hold middle_abd=0). Repeatable.")
 @click.option("--write", is_flag=True, help="Write the planned grasp into each file.")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output.")
-def plan_pad(files, dst_spec, seed, extra, sides, write, as_json):
+def plan_pad(files, dst_spec, seed, extra, sides, holds, write, as_json):
     """Plan the pad grasp of POSTURE_FILE... afresh: the contact digits and the object's
     position solved together so every contact pad sits on the object's surface facing it
     (kinematic; python-fcl collisions). Judge the result with `dexgrasp library check`.
@@ -341,10 +346,22 @@ def plan_pad(files, dst_spec, seed, extra, sides, write, as_json):
             raise click.BadParameter(f"{opt!r}: give LINK:FACE, at most one per digit",
                                      param_hint="--side")
         side_map[d] = (link, face)
+    hold = {}
+    for opt in holds:
+        name, _, deg = opt.partition("=")
+        try:
+            hold[name.strip()] = float(deg)
+        except ValueError:
+            raise click.BadParameter(f"{opt!r}: give ACTUATOR=DEG, DEG a number",
+                                     param_hint="--hold") from None
+        if name.strip() not in ACTUATOR_NAMES:
+            raise click.BadParameter(f"{opt!r}: unknown actuator {name.strip()!r}",
+                                     param_hint="--hold")
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed,
                                                               extra_digits=tuple(extra),
-                                                              sides=side_map),
+                                                              sides=side_map,
+                                                              hold_deg=hold),
                    lambda fit: fit._asdict(),
                    lambda fit: (f"pads {dict(zip(fit.digits, fit.distance_mm, strict=True))} "
                                 f"mm, normals {dict(zip(fit.digits, fit.normal_deg, strict=True))}"
@@ -418,7 +435,9 @@ def plan_squeeze(files, dst_spec, depth_mm, max_gap_mm, grip_n, min_share, from_
                        f"normal ({r.direction_err_deg:g} deg off)"
                        + (f", bounded by the limits of {', '.join(r.clipped)}"
                           if r.clipped else "")
-                       + ("" if r.force_n is None else f", {r.force_n:g} N")
+                       + ("" if r.force_n is None else f", {r.force_n:g} N"
+                          + ("" if r.capacity_n is None else
+                             f" (at most {r.capacity_n:g} N)"))
                        for r in rows),
                    pregrasp=False)
 

@@ -14,7 +14,12 @@ from hypothesis import strategies as st
 
 from dexgrasp.cli import main
 from dexgrasp.grasping.plan import effective_actuators, last_stage
-from dexgrasp.grasping.squeeze import _bounded_step, balance_forces, normal_squeeze
+from dexgrasp.grasping.squeeze import (
+    _bounded_step,
+    balance_forces,
+    digit_capacity_n,
+    normal_squeeze,
+)
 from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.hand.spec import HandSpec
 from dexgrasp.kinematics.hand import HandKinematics
@@ -23,7 +28,7 @@ from dexgrasp.library.jsonschema import actuator_stall_torque_nm
 ROOT = Path(__file__).resolve().parents[1]
 SPEC = ROOT / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml"
 # the opposed-thumb #6 Prismatic 4 Finger: a thumb and four fingertips on a 15 mm cylinder,
-# every pad 0.9-4.1 mm off it at the grasp keyframe (so 5 mm takes in all five digits)
+# every pad 1.0-1.1 mm off it at the grasp keyframe (so 5 mm takes in all five digits)
 PRISM = ROOT / "grasp_library" / "feix_opposed_thumb" / "06_prismatic_4_finger.yaml"
 
 
@@ -138,7 +143,7 @@ def test_cli_writes_the_squeeze_and_exits_2_for_a_hand_away_from_it(tmp_path, ca
     out, err = capsys.readouterr()
     assert rc == 0, err
     assert "(written)" in out and "mm along the normal" in out
-    assert "plan squeeze --depth-mm 3" in f.read_text()
+    assert "plan squeeze --depth-mm 3 --max-gap-mm 5" in " ".join(f.read_text().split())
     assert f.read_text().splitlines()[0] == PRISM.read_text().splitlines()[0]  # schema comment
     f.write_text(yaml.safe_dump(_away(yaml.safe_load(f.read_text())), sort_keys=False))
     rc = main(["plan", "squeeze", "--spec", str(SPEC), str(f)])
@@ -301,4 +306,68 @@ def test_the_tuners_balanced_candidate(kin):
     assert "balanced at 10 N" in Candidate(grip_n=10.0, grip_at=at).label()
     far = apply_candidate(data, Candidate(offset_mm=(-100.0, 0.0, 0.0), grip_n=10.0,
                                           grip_at=at), kin)
-    assert "torque_limits_nm" not in far["keyframes"][last_stage(far["keyframes"], "squeeze")]
+    si = last_stage(data["keyframes"], "squeeze")
+    assert far["keyframes"][last_stage(far["keyframes"], "squeeze")] == data["keyframes"][si]
+
+
+def test_a_digits_capacity_is_its_weakest_actuators_stall_over_its_lever():
+    """By virtual work a normal force f loads each actuator with f |J_a . n|: the digit can
+    push at most min(stall_a / |J_a . n|). An actuator that does not move the point along
+    the normal (lever under 0.1 mm/rad) does not bound it; with none that does, nothing does.
+    Derivation of the golden value: 0.2 N m / 0.02 m = 10 N, 0.05 N m / 0.01 m = 5 N."""
+    stall = {"a": 0.2, "b": 0.05, "c": 1e-6}
+    assert digit_capacity_n([0.02, -0.01, 1e-5], ["a", "b", "c"], stall) == pytest.approx(5.0)
+    assert digit_capacity_n([0.0, 0.0, 0.0], ["a", "b", "c"], stall) == float("inf")
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(0.5, 20.0), min_size=2, max_size=5), st.floats(0.0, 1.0),
+       st.floats(0.05, 1.5))
+def test_balanced_forces_stay_within_the_capacities(caps, share, frac):
+    """Forces never exceed what each contact can push, sum to the grip whenever the
+    capacities reach it together, and a grip beyond their sum is refused, naming them."""
+    k = len(caps)
+    ang = np.linspace(0.0, 2 * np.pi, k, endpoint=False)
+    pts = [[0.01 * np.cos(a), 0.01 * np.sin(a), 0.0] for a in ang]
+    nrm = [[-np.cos(a), -np.sin(a), 0.0] for a in ang]
+    grip = frac * sum(caps)
+    if frac > 1.0 + 1e-9:
+        with pytest.raises(ValueError, match="more than the contacts can push"):
+            balance_forces(pts, nrm, grip, min_share=share, max_n=caps)
+        return
+    bal = balance_forces(pts, nrm, grip, min_share=share, max_n=caps)
+    assert all(f <= c + 1e-6 for f, c in zip(bal.forces_n, caps, strict=True))
+    assert sum(bal.forces_n) == pytest.approx(grip, rel=2e-3)
+
+
+def test_each_digits_capacity_matches_its_levers_by_central_difference(kin):
+    """``capacity_n`` of every digit of the #6 squeeze equals min(stall_a / |dp/da . n|) over
+    its actuators (the servos' stall included), the levers taken by a central difference of
+    the full forward kinematics; no balanced force is above it; and a grip beyond what the
+    five digits push together is an error (exit 2 from the CLI), not a plan."""
+    from dexgrasp.actuation.motor_layer import MotorLayer
+    from dexgrasp.grasping.thumb import _FLEXION, THUMB_ACTS
+    stall = dict(zip(ACTUATOR_NAMES, MotorLayer(kin.spec).stall_torque(), strict=True))
+    data = yaml.safe_load(PRISM.read_text())
+    _, rows = normal_squeeze(data, kin, max_gap_mm=5.0, grip_n=8.0)
+    g = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "grasp")]
+    h = 0.05
+    for r in rows:
+        assert r.force_n <= r.capacity_n + 1e-3
+        n = np.asarray(r.normal_palm)
+        caps = []
+        for name in (THUMB_ACTS if r.digit == "thumb" else _FLEXION[r.digit]):
+            up, dn = dict(g), dict(g)
+            up[name] += h
+            dn[name] -= h
+            lever = float((_contact_point_palm(kin, up, r.link, r.point_link_mm)
+                           - _contact_point_palm(kin, dn, r.link, r.point_link_mm)) @ n) \
+                / np.radians(2 * h)
+            if abs(lever) > 2e-4:
+                caps.append(stall[name] / abs(lever))
+        assert r.capacity_n == pytest.approx(min(caps), rel=0.03), r.digit
+    total = sum(r.capacity_n for r in rows)
+    with pytest.raises(ValueError, match="more than the contacts can push"):
+        normal_squeeze(data, kin, max_gap_mm=5.0, grip_n=total + 1.0)
+    assert main(["plan", "squeeze", "--spec", str(SPEC), "--max-gap-mm", "5", "--grip-n",
+                 f"{total + 1.0:.1f}", str(PRISM)]) == 2

@@ -365,3 +365,24 @@ def test_cli_side_option_errors_are_one_line_usage_errors(tmp_path, capsys):
     assert main(["plan", "pad", "--spec", str(OPPOSED_SPEC), "--side", "index_distal:radial",
                  str(tip)]) == 2
     assert "region: tip" in capsys.readouterr().err
+
+
+def test_held_actuators_keep_their_angle_in_every_keyframe(kin, capsys):
+    """``hold_deg`` (``plan pad --hold ACT=DEG``): a held actuator of a contact digit takes
+    that angle in every keyframe and is not solved, the pads still land on the coin, and the
+    note says so; holding a digit that is not a contact, or an angle past the actuator's
+    limits, is an error, and a malformed or unknown --hold a one-line usage error (exit 2)."""
+    from dexgrasp.cli import main
+    data = yaml.safe_load(PINCH.read_text())
+    new, fit = synthesize_pad_grasp(data, kin, n_starts=4, hold_deg={"index_abd": 5.0})
+    assert all(0.0 < d < 2.5 for d in fit.distance_mm), fit
+    assert all(e["index_abd"] == 5.0 for e in effective_actuators(new["keyframes"]))
+    assert "--hold index_abd=5" in new["notes"]
+    with pytest.raises(ValueError, match="not an actuator of a contact digit"):
+        synthesize_pad_grasp(data, kin, hold_deg={"ring_abd": 0.0})
+    with pytest.raises(ValueError, match="outside its limits"):
+        synthesize_pad_grasp(data, kin, hold_deg={"index_abd": 500.0})
+    for bad in ("index_abd", "index_abd=four", "knuckle_abd=3", "ring_abd=0"):
+        assert main(["plan", "pad", "--hold", bad, str(PINCH)]) == 2, bad
+        err = capsys.readouterr().err
+        assert "Traceback" not in err and "rror:" in err.strip().splitlines()[-1], (bad, err)

@@ -43,6 +43,12 @@ derived from the contacts rather than searched (:func:`balance_forces`):
    ``max_gap_mm`` balanced the plan to 0.02 N, but the phalanges' shares cancel at the
    actuators they share, whose limits then fell to the floor, and the handle was held far
    worse (7.8-9.1 mm against 0.4 mm).
+   Each contact's force is also at most what its digit can push along its normal: by virtual
+   work a force ``f`` along ``n`` loads actuator ``a`` with ``f |J_a . n|``, so the digit's
+   capacity is the least ``stall_a / |J_a . n|`` over its actuators (the servos' stall
+   included: an opposed thumb's abduction servo often bounds it). A grip beyond what the
+   contacts can push together is an error, not a plan (the DexLink's thumb pushes 6-8 N at
+   the #6 prism, the fingers' MCPs about 8 N each).
 5. Each DC actuator of a digit gets the torque that holds its share by virtual work,
    ``tau_a = f_d (J_a . n_d)`` [N m] (``J_a`` the contact point's Jacobian column for that
    actuator [m/rad]): its magnitude, at least ``floor_nm`` (an actuator that barely moves the
@@ -64,7 +70,8 @@ import numpy as np
 
 from dexgrasp.hand.names import ACTUATOR_NAMES
 
-__all__ = ["DigitSqueeze", "ForceBalance", "balance_forces", "normal_squeeze"]
+__all__ = ["DigitSqueeze", "ForceBalance", "balance_forces", "digit_capacity_n",
+           "normal_squeeze"]
 
 
 class DigitSqueeze(NamedTuple):
@@ -85,6 +92,7 @@ class DigitSqueeze(NamedTuple):
     depth_mm: float
     clipped: tuple
     force_n: float | None = None          # the balanced normal force (``grip_n``) [N]
+    capacity_n: float | None = None       # the most the digit can push there [N]
     limits_nm: dict | None = None         # the torque limits written for it [N m]
 
 
@@ -99,14 +107,17 @@ class ForceBalance(NamedTuple):
     net_torque_nm: float
 
 
-def balance_forces(points, normals, grip_n: float, *, passive=(), min_share: float = 0.25
-                   ) -> ForceBalance:
+def balance_forces(points, normals, grip_n: float, *, passive=(), min_share: float = 0.25,
+                   max_n=None) -> ForceBalance:
     """Normal-force magnitudes for contacts at ``points`` [m] pushing along the inward unit
     ``normals`` (one frame), summing to ``grip_n`` [N], whose net force and net torque about
     the centroid of all contacts are least (bounded least squares, torques scaled by the
     contacts' spread so both are in newtons); each at least ``min_share * grip_n / n``.
     ``passive``: ``(point, normal)`` pairs of unactuated contacts (the palm), each free to push
-    with any force >= 0 and not counted in ``grip_n``."""
+    with any force >= 0 and not counted in ``grip_n``. ``max_n``: each active contact's
+    largest force [N] (what its digit can push, :func:`digit_capacity_n`); raises ValueError
+    when they cannot reach ``grip_n`` together (a minimum share above a contact's capacity
+    is lowered to it)."""
     from scipy.optimize import lsq_linear
     pts = [np.asarray(p, float) for p in points] + [np.asarray(p, float) for p, _ in passive]
     nrm = [np.asarray(n, float) for n in normals] + [np.asarray(n, float) for _, n in passive]
@@ -120,12 +131,31 @@ def balance_forces(points, normals, grip_n: float, *, passive=(), min_share: flo
     w = 1e3            # the sum is a constraint in all but name (and is made exact below)
     A = np.vstack([F, M / spread, w * np.r_[np.ones(na), np.zeros(n_all - na)][None, :]])
     b = np.r_[np.zeros(6), w * grip_n]
-    lo = np.r_[np.full(na, min_share * grip_n / na), np.zeros(n_all - na)]
-    hi = np.r_[np.full(na, grip_n), np.full(n_all - na, np.inf)]
+    cap = np.full(na, float(grip_n)) if max_n is None else np.minimum(
+        np.asarray(max_n, float), grip_n)
+    if cap.shape != (na,) or float(np.sum(cap)) < grip_n * (1 - 1e-9):
+        raise ValueError(f"a grip of {grip_n:g} N is more than the contacts can push together "
+                         f"({float(np.sum(cap)):.2f} N: "
+                         + ", ".join(f"{c:.2f}" for c in np.atleast_1d(cap)) + " N each)")
+    lo = np.r_[np.minimum(min_share * grip_n / na, cap), np.zeros(n_all - na)]
+    hi = np.r_[cap, np.full(n_all - na, np.inf)]
     f = lsq_linear(A, b, bounds=(lo, np.maximum(hi, lo + 1e-9)), method="bvls").x
     f = f * (grip_n / float(np.sum(f[:na])))      # homogeneous: scaled, still balanced
+    f[:na] = np.minimum(f[:na], cap)              # the scaling is within 1e-3 of 1
     return ForceBalance(tuple(float(v) for v in f[:na]), tuple(float(v) for v in f[na:]),
                         float(np.linalg.norm(F @ f)), float(np.linalg.norm(M @ f)))
+
+
+def digit_capacity_n(lever_m, names, stall_nm) -> float:
+    """The largest normal force [N] a digit can push at a contact whose point moves
+    ``lever_m[k]`` [m/rad] along the contact normal per radian of actuator ``names[k]``
+    (``J . n``): the least ``stall_nm[name] / |lever|`` over actuators that move it (more than
+    0.1 mm/rad), since by virtual work the force loads each of them with ``f |lever|``.
+    ``stall_nm``: every actuator's stall torque [N m], servos included; ``inf`` when none of
+    them moves the point along the normal."""
+    caps = [stall_nm[n] / abs(float(v)) for n, v in zip(names, lever_m, strict=True)
+            if abs(float(v)) > 1e-4]
+    return float(min(caps)) if caps else float("inf")
 
 
 def _bounded_step(J, target, names, start_deg, lim) -> tuple[np.ndarray, list[str]]:
@@ -221,17 +251,20 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
     bal = None
     if grip_n is not None:
         rows, bal = _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n,
-                                     min_share, floor_nm, max_gap_mm)
+                                     min_share, floor_nm, max_gap_mm, kin.spec)
     how = "; ".join(f"{r.digit} ({r.link}, gap {r.gap_mm:g} mm): "
                     + ", ".join(f"{k} {v:+g}" for k, v in r.steps_deg.items())
                     + f" deg, {r.depth_mm:g} mm along the normal"
                     + (f", bounded by the limits of {', '.join(r.clipped)}"
                        if r.clipped else "")
                     + ("" if r.force_n is None else
-                       f", {r.force_n:.2f} N (limits "
+                       f", {r.force_n:.2f} N"
+                       + ("" if r.capacity_n is None else f" of at most {r.capacity_n:g} N")
+                       + " (limits "
                        + ", ".join(f"{k} {v:g}" for k, v in r.limits_nm.items()) + " N m)")
                     for r in rows)
-    flags = f"--depth-mm {depth_mm:g}" + ("" if bal is None else f" --grip-n {grip_n:g}")
+    flags = f"--depth-mm {depth_mm:g} --max-gap-mm {max_gap_mm:g}" + (
+        "" if bal is None else f" --grip-n {grip_n:g} --min-share {min_share:g}")
     grip = "" if bal is None else (
         f"; the pushes balanced, normal forces summing to {grip_n:g} N with "
         f"{bal.net_force_n:.2f} N and {bal.net_torque_nm * 1e3:.1f} N mm left over"
@@ -246,11 +279,15 @@ def normal_squeeze(data: dict, kin, hc=None, *, depth_mm: float = 4.0,
 
 
 def _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n, min_share, floor_nm,
-                     max_gap_mm):
+                     max_gap_mm, spec):
     """Steps 4-5 of the module docstring on ``out``'s squeeze keyframe ``si`` in place:
     returns the rows with their forces and limits, and the :class:`ForceBalance`."""
+    from dexgrasp.actuation.motor_layer import MotorLayer
     from dexgrasp.library.jsonschema import actuator_stall_torque_nm
     stall = actuator_stall_torque_nm()
+    every = dict(zip(ACTUATOR_NAMES, (float(t) for t in MotorLayer(spec).stall_torque()),
+                     strict=True))
+    caps = [digit_capacity_n(J.T @ n, names, every) for _p, n, J, names in contacts]
     T_po = np.linalg.inv(T_op)
     passive = []
     if any("palm" in g["links"] for g in out["expected_contacts"]):
@@ -260,10 +297,10 @@ def _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n, min_share, f
             n = T_po[:3, :3] @ np.asarray(n, float)
             passive.append((T_po[:3, :3] @ q + T_po[:3, 3], n / np.linalg.norm(n)))
     bal = balance_forces([c[0] for c in contacts], [c[1] for c in contacts], grip_n,
-                         passive=passive, min_share=min_share)
+                         passive=passive, min_share=min_share, max_n=caps)
     limits = {}
     new_rows = []
-    for r, (_p, n, J, names), f in zip(rows, contacts, bal.forces_n, strict=True):
+    for r, (_p, n, J, names), f, c in zip(rows, contacts, bal.forces_n, caps, strict=True):
         lim = {}
         for k, name in enumerate(names):
             if name not in stall:          # a servo: no torque limit
@@ -271,6 +308,7 @@ def _balanced_limits(out, si, rows, contacts, obj, T_op, P, grip_n, min_share, f
             cap = np.floor(stall[name] * 1e3) / 1e3    # rounded, still within the stall
             lim[name] = round(float(np.clip(abs(f * float(J[:, k] @ n)), floor_nm, cap)), 3)
         limits.update(lim)
-        new_rows.append(r._replace(force_n=round(f, 3), limits_nm=lim))
+        new_rows.append(r._replace(force_n=round(f, 3), limits_nm=lim,
+                                   capacity_n=round(c, 2) if np.isfinite(c) else None))
     out["keyframes"][si]["torque_limits_nm"] = limits
     return new_rows, bal

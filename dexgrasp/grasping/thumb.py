@@ -341,7 +341,8 @@ def _pinch_seeds(kin, pinch, fingers, digits, base, idx, lo, span) -> list:
         A = _others_base(kin, base, digits, others)
         for f in fingers:
             for n in _DIGIT_ACTS[f]:
-                A[ACTUATOR_NAMES.index(n)] = np.radians(pinch[f].actuators_deg[n])
+                if ACTUATOR_NAMES.index(n) in idx:     # a held actuator keeps its angle
+                    A[ACTUATOR_NAMES.index(n)] = np.radians(pinch[f].actuators_deg[n])
         for n in THUMB_ACTS:
             A[ACTUATOR_NAMES.index(n)] = np.radians(pinch[lead].actuators_deg[n])
         P = kin.forward(kin.actuators_to_joints(A, check=False))
@@ -608,7 +609,7 @@ def _side_closing(kin, A, site, sides, pad_thumb: bool = True) -> dict:
 
 def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
                          open_deg: float = 25.0, squeeze_deg: float = 12.0, seed: int = 0,
-                         n_starts: int = 12, extra_digits=(), sides=None):
+                         n_starts: int = 12, extra_digits=(), sides=None, hold_deg=None):
     """``data`` with a new pad grasp: the contact digits' actuators and the object's position
     in the palm frame solved together (its orientation relative to the palm kept), so that
     every contact digit's pad (``{digit}_tip``: origin on the pad, +x its normal) lies
@@ -631,8 +632,11 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     in a tripod variation; such a grasp also starts from sampled thumb-finger pairs
     (:func:`_side_starts`), turns a thin object onto the face (:func:`_align_thin_axis`, the
     one exception to the kept orientation), keeps :data:`SIDE_CLEAR_M` for the links that
-    are not contacts and closes each side by :func:`_side_closing`. Returns ``(new data,
-    PadFit)``."""
+    are not contacts and closes each side by :func:`_side_closing`. ``hold_deg``: ``{actuator:
+    deg}`` of contact digits held at that angle in every keyframe rather than solved (the
+    fingers' abductions kept apart, so that PyBullet's 1 mm link margins do not jam
+    neighbouring proximal phalanges, as on the opposed #6 Prismatic 4 Finger). Returns
+    ``(new data, PadFit)``."""
     import fcl
 
     from dexgrasp.grasping.adapt import _link_distance, _parts
@@ -659,7 +663,16 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     if missing:
         raise ValueError(f"side contact on {', '.join(sorted(missing))}: no expected-contact "
                          "group lists that digit (or name it with --with-digit)")
-    names = [a for d in digits for a in _DIGIT_ACTS[d]]
+    hold = {str(k): float(v) for k, v in (hold_deg or {}).items()}
+    solvable = {a for d in digits for a in _DIGIT_ACTS[d]}
+    for a, v in hold.items():
+        if a not in solvable:
+            raise ValueError(f"held actuator '{a}' is not an actuator of a contact digit "
+                             f"({', '.join(digits)})")
+        if not lim[a][0] <= v <= lim[a][1]:
+            raise ValueError(f"held actuator '{a}' at {v:g} deg is outside its limits "
+                             f"[{lim[a][0]:g}, {lim[a][1]:g}] deg")
+    names = [a for d in digits for a in _DIGIT_ACTS[d] if a not in hold]
     idx = np.array([ACTUATOR_NAMES.index(a) for a in names])
     lo, hi = kin.actuator_limits.lo[idx], kin.actuator_limits.hi[idx]
     span = hi - lo
@@ -670,7 +683,7 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     meshes, objs = _parts(data["object"])
     probe = fcl.CollisionObject(fcl.Sphere(1e-4), fcl.Transform())
     faces = _face_planes(meshes)
-    base = np.radians([eff[gi][n] for n in ACTUATOR_NAMES])
+    base = np.radians([hold.get(n, eff[gi][n]) for n in ACTUATOR_NAMES])
     links = list(hc.links)          # every link, the curled fingers too, stays out
     pairs = [(a, b) for a, b in hc.pairs if a.split("_")[0] in digits
              or b.split("_")[0] in digits]      # the pairs the solved actuators move
@@ -857,7 +870,8 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     tm = terms(x)[2]
     el = {d: round(float(np.degrees(np.arcsin(np.clip(up, -1, 1)))))
           for d, (_, _, _, up) in zip(digits, tm, strict=True) if up is not None}
-    grasp = {n: round(float(np.degrees(A[ACTUATOR_NAMES.index(n)])), 2) for n in names}
+    grasp = {n: round(float(np.degrees(A[i])), 2) for i, n in enumerate(ACTUATOR_NAMES)
+             if n in names or n in hold}
 
     # fingers out of the grasp, open or curled as the solution has them, in every keyframe
     rest = {} if others == "posture" else {
@@ -950,7 +964,8 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
         f"{'fingertip' if el else 'side' if sides else 'pad'} grasp "
         f"planned by `dexgrasp plan pad` (seed {seed}"
         f"{''.join(f', --with-digit {d}' for d in digits if d in extra_digits)}"
-        f"{''.join(f', --side {ln}:{fc}' for ln, fc in sides.values())}; kinematic, "
+        f"{''.join(f', --side {ln}:{fc}' for ln, fc in sides.values())}"
+        f"{''.join(f', --hold {a}={v:g}' for a, v in hold.items())}; kinematic, "
         f"python-fcl{tips_how}{sides_how}): pads "
         f"{dict(zip(digits, ds, strict=True))} mm "
         f"from the object's surface (target {standoff_mm:g}), pad normals "
