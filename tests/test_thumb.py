@@ -374,7 +374,7 @@ def test_held_actuators_keep_their_angle_in_every_keyframe(kin, capsys):
     limits, is an error, and a malformed or unknown --hold a one-line usage error (exit 2)."""
     from dexgrasp.cli import main
     data = yaml.safe_load(PINCH.read_text())
-    new, fit = synthesize_pad_grasp(data, kin, n_starts=4, hold_deg={"index_abd": 5.0})
+    new, fit = synthesize_pad_grasp(data, kin, n_starts=1, hold_deg={"index_abd": 5.0})
     assert all(0.0 < d < 2.5 for d in fit.distance_mm), fit
     assert all(e["index_abd"] == 5.0 for e in effective_actuators(new["keyframes"]))
     assert "--hold index_abd=5" in new["notes"]
