@@ -374,10 +374,12 @@ def test_held_actuators_keep_their_angle_in_every_keyframe(kin, capsys):
     limits, is an error, and a malformed or unknown --hold a one-line usage error (exit 2)."""
     from dexgrasp.cli import main
     data = yaml.safe_load(PINCH.read_text())
-    new, fit = synthesize_pad_grasp(data, kin, n_starts=1, hold_deg={"index_abd": 5.0})
+    held = {"index_abd": 5.0, "index_mcp": 7.0}     # a servo and a flexion crank
+    new, fit = synthesize_pad_grasp(data, kin, n_starts=1, hold_deg=held)
     assert all(0.0 < d < 2.5 for d in fit.distance_mm), fit
-    assert all(e["index_abd"] == 5.0 for e in effective_actuators(new["keyframes"]))
-    assert "--hold index_abd=5" in new["notes"]
+    for e in effective_actuators(new["keyframes"]):     # not opened, not squeezed either
+        assert {a: e[a] for a in held} == held
+    assert "--hold index_abd=5, --hold index_mcp=7" in " ".join(new["notes"].split())
     with pytest.raises(ValueError, match="not an actuator of a contact digit"):
         synthesize_pad_grasp(data, kin, hold_deg={"ring_abd": 0.0})
     with pytest.raises(ValueError, match="outside its limits"):

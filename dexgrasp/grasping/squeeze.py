@@ -46,9 +46,10 @@ derived from the contacts rather than searched (:func:`balance_forces`):
    Each contact's force is also at most what its digit can push along its normal: by virtual
    work a force ``f`` along ``n`` loads actuator ``a`` with ``f |J_a . n|``, so the digit's
    capacity is the least ``stall_a / |J_a . n|`` over its actuators (the servos' stall
-   included: an opposed thumb's abduction servo often bounds it). A grip beyond what the
-   contacts can push together is an error, not a plan (the DexLink's thumb pushes 6-8 N at
-   the #6 prism, the fingers' MCPs about 8 N each).
+   included). A grip beyond what the contacts can push together is an error, not a plan: on
+   the opposed #6 Prismatic 4 Finger the thumb can push 5.9 N (its IP channel bounds it) and
+   each finger 7.6-8.5 N (its MCP), so four fingers balance against the thumb only up to
+   about 12 N.
 5. Each DC actuator of a digit gets the torque that holds its share by virtual work,
    ``tau_a = f_d (J_a . n_d)`` [N m] (``J_a`` the contact point's Jacobian column for that
    actuator [m/rad]): its magnitude, at least ``floor_nm`` (an actuator that barely moves the

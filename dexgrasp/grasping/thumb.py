@@ -881,9 +881,10 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     T_po[:3, :3], T_po[:3, 3] = R_po, t
     T_new = np.linalg.inv(T_po)
     side_close = _side_closing(kin, A, site, sides, pad_thumb="thumb" not in tip_digits)
-    flex = {a for d in digits for a in _FLEXION[d] if d not in site and not (
-        d == "thumb" and sides)} | set(side_close)
-    closing = {**_tip_closing(kin, A, tip_digits, dome, tm, digits, R_po), **side_close}
+    flex = ({a for d in digits for a in _FLEXION[d] if d not in site and not (
+        d == "thumb" and sides)} | set(side_close)) - set(hold)    # a held one never moves
+    closing = {k: v for k, v in {**_tip_closing(kin, A, tip_digits, dome, tm, digits, R_po),
+                                 **side_close}.items() if k not in hold}
 
     def build(open_by, offset_mm, side_scale=1.0):
         out = copy.deepcopy(data)
