@@ -205,6 +205,17 @@ def _contact_point_palm(kin, A_deg, link, p_link_mm):
     return T[:3, :3] @ (np.asarray(p_link_mm) * 1e-3) + T[:3, 3]
 
 
+def _lever_fd(kin, g_deg, name, row, n, h_deg=0.05):
+    """``dp/da . n`` [m/rad] of ``row``'s contact point for actuator ``name`` at the angles
+    ``g_deg``: a central difference of the full forward kinematics (step ``h_deg``)."""
+    up, dn = dict(g_deg), dict(g_deg)
+    up[name] += h_deg
+    dn[name] -= h_deg
+    return float((_contact_point_palm(kin, up, row.link, row.point_link_mm)
+                  - _contact_point_palm(kin, dn, row.link, row.point_link_mm)) @ n) \
+        / np.radians(2 * h_deg)
+
+
 def test_limits_are_the_virtual_work_of_each_share(kin):
     """Each DC actuator's limit is |f (dp/da . n)| (within its floor and its stall), checked
     against a central difference of the full forward kinematics (not the solver's forward
@@ -218,18 +229,12 @@ def test_limits_are_the_virtual_work_of_each_share(kin):
     assert sum(r.force_n for r in rows) == pytest.approx(10.0, abs=0.01)
     assert not any(n.endswith("_abd") for n in limits)
     g = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "grasp")]
-    h = 0.05                                  # deg
     checked = 0
     for r in rows:
         n = np.asarray(r.normal_palm)
         for name, lim in r.limits_nm.items():
             assert limits[name] == lim and 0.02 <= lim <= stall[name]
-            up, dn = dict(g), dict(g)
-            up[name] += h
-            dn[name] -= h
-            lever = float((_contact_point_palm(kin, up, r.link, r.point_link_mm)
-                           - _contact_point_palm(kin, dn, r.link, r.point_link_mm)) @ n) \
-                / np.radians(2 * h)
+            lever = _lever_fd(kin, g, name, r, n)
             want = abs(r.force_n * lever)
             if 0.03 < want < 0.95 * stall[name]:      # away from the floor and the cap
                 assert lim == pytest.approx(want, rel=0.02, abs=0.002), (name, lever)
@@ -351,18 +356,12 @@ def test_each_digits_capacity_matches_its_levers_by_central_difference(kin):
     data = yaml.safe_load(PRISM.read_text())
     _, rows = normal_squeeze(data, kin, max_gap_mm=5.0, grip_n=8.0)
     g = effective_actuators(data["keyframes"])[last_stage(data["keyframes"], "grasp")]
-    h = 0.05
     for r in rows:
         assert r.force_n <= r.capacity_n + 1e-3
         n = np.asarray(r.normal_palm)
         caps = []
         for name in (THUMB_ACTS if r.digit == "thumb" else _FLEXION[r.digit]):
-            up, dn = dict(g), dict(g)
-            up[name] += h
-            dn[name] -= h
-            lever = float((_contact_point_palm(kin, up, r.link, r.point_link_mm)
-                           - _contact_point_palm(kin, dn, r.link, r.point_link_mm)) @ n) \
-                / np.radians(2 * h)
+            lever = _lever_fd(kin, g, name, r, n)
             if abs(lever) > 2e-4:
                 caps.append(stall[name] / abs(lever))
         assert r.capacity_n == pytest.approx(min(caps), rel=0.03), r.digit

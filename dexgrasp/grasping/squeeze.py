@@ -134,7 +134,9 @@ def balance_forces(points, normals, grip_n: float, *, passive=(), min_share: flo
     b = np.r_[np.zeros(6), w * grip_n]
     cap = np.full(na, float(grip_n)) if max_n is None else np.minimum(
         np.asarray(max_n, float), grip_n)
-    if cap.shape != (na,) or float(np.sum(cap)) < grip_n * (1 - 1e-9):
+    if cap.shape != (na,):
+        raise ValueError(f"max_n needs one capacity per active contact ({na}), got {cap.shape}")
+    if float(np.sum(cap)) < grip_n * (1 - 1e-9):
         raise ValueError(f"a grip of {grip_n:g} N is more than the contacts can push together "
                          f"({float(np.sum(cap)):.2f} N: "
                          + ", ".join(f"{c:.2f}" for c in np.atleast_1d(cap)) + " N each)")
