@@ -106,7 +106,13 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, rob
               help="Hand description to fit and tune for (default: the built-in hand); use "
                    "with a --library written for it.")
 @_PAD_OPTION
-def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad):
+@click.option("--as-type", "as_type", default=None,
+              help="Write the result as this Feix grasp type (id or name): its attributes and "
+                   "expected contacts from its posture in --library, which decide the digits "
+                   "that close and what the validation judges; the --type posture gives "
+                   "only the starting shape. For a type whose own posture fails on its "
+                   "object, started from a related type that holds a similar object.")
+def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad, as_type):
     """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning). The
     template's palm pose is moved to the object's size and each contact digit closes along
     the template's path until it touches; a pad-opposition type is then re-planned by the
@@ -118,8 +124,11 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad):
         from dexgrasp.errors import UnknownNameError
         raise UnknownNameError("object", obj, list(load_catalog()))
     tpl = find_posture(int(feix_type) if str(feix_type).isdigit() else feix_type, library)
+    typed = None
+    if as_type is not None:
+        typed = find_posture(int(as_type) if str(as_type).isdigit() else as_type, library).path
     path = write_adapted(tpl.path, obj, out_dir, kin=_kin(spec) if spec else None, pad=pad,
-                         seed=seed)
+                         seed=seed, as_type=typed)
     load_posture(path)
     click.echo(f"wrote {path}")
     if tune:

@@ -321,6 +321,46 @@ def test_adapt_leaves_power_types_and_no_pad_to_the_template_path(monkeypatch):
     assert calls == [0]
 
 
+def test_adapt_as_another_type_takes_that_types_contacts(tmp_path, capsys):
+    """``plan adapt --type 20 --as-type 21``: #20 Writing Tripod's posture is only the start;
+    the file is #21 Tripod Variation's (name, attributes, expected contacts), so the ring
+    finger, a VF2 digit of #21 and not of #20, is one of the digits that close; the header
+    and notes name both files. An unknown --as-type exits 2."""
+    from dexgrasp.cli import main
+    assert main(["plan", "adapt", "prim_rod_pen", "--type", "20", "--as-type", "21",
+                 "--no-pad", "--no-tune", "--out-dir", str(tmp_path)]) == 0
+    path = tmp_path / "21_tripod_variation__prim_rod_pen.yaml"
+    assert validate_file(path) == []
+    typed = yaml.safe_load((LIB / "21_tripod_variation.yaml").read_text())
+    data = yaml.safe_load(path.read_text())
+    assert data["feix"] == typed["feix"]
+    assert data["expected_contacts"] == typed["expected_contacts"]
+    closed = yaml.safe_load(data["notes"].split("per digit ")[1].split(" (1 =")[0])
+    assert "ring" in closed
+    template = yaml.safe_load((LIB / "20_writing_tripod.yaml").read_text())
+    assert not any(ln.startswith("ring_") for g in template["expected_contacts"]
+                   for ln in g["links"])
+    text = path.read_text()
+    assert "grasp_library/feix/20_writing_tripod.yaml, as the grasp type of" in text
+    assert "#20 Writing Tripod's posture as the starting shape" in data["notes"]
+    assert main(["plan", "adapt", "prim_rod_pen", "--type", "20", "--as-type", "99",
+                 "--no-pad", "--no-tune", "--out-dir", str(tmp_path)]) == 2
+    assert "99" in capsys.readouterr().err
+
+
+def test_adapt_as_another_type_runs_the_pad_step_by_that_type(monkeypatch):
+    """Whether step 4 runs follows the written type's opposition, not the template's: a palm
+    template written as a pad type is re-planned; a pad template written as a palm type is
+    not."""
+    calls = []
+    _stub_pad_planner(monkeypatch, {"distance_mm": (1.0, 1.0), "normal_deg": (0, 0),
+                                    "penetration_mm": 0.0}, calls)
+    adapt_posture(LARGE, "soda_can", as_type=PINCH)
+    assert calls == [0]
+    adapt_posture(PINCH, "credit_card", as_type=LARGE)
+    assert calls == [0]
+
+
 def test_cli_tune_keeps_a_passing_file(tmp_path, capsys):
     """A posture that passes as it is ends the search at its first rollout and is not
     rewritten (one full-protocol rollout, ~20 s; #9 passes the ``lenient`` protocol)."""
