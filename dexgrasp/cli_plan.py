@@ -126,7 +126,13 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad, 
     tpl = find_posture(int(feix_type) if str(feix_type).isdigit() else feix_type, library)
     typed = None
     if as_type is not None:
-        typed = find_posture(int(as_type) if str(as_type).isdigit() else as_type, library).path
+        target = find_posture(int(as_type) if str(as_type).isdigit() else as_type, library)
+        typed = target.path
+        if _contact_rule(target) == _contact_rule(tpl) and target.feix.id != tpl.feix.id:
+            click.echo(f"note: #{tpl.feix.id} {tpl.feix.name} and #{target.feix.id} "
+                       f"{target.feix.name} expect the same contacts, so the validation "
+                       f"cannot tell the written type from the starting shape; judge the "
+                       f"grasp's shape yourself", err=True)
     path = write_adapted(tpl.path, obj, out_dir, kin=_kin(spec) if spec else None, pad=pad,
                          seed=seed, as_type=typed)
     load_posture(path)
@@ -139,6 +145,12 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad, 
             click.echo(f"      {why}")
         if not r.passed:
             raise click.exceptions.Exit(1)
+
+
+def _contact_rule(posture) -> set:
+    """A posture's expected contacts as comparable tuples (the links as a set)."""
+    return {(g.vf, frozenset(g.links), g.min, g.min_digits, g.region, g.extended)
+            for g in posture.expected_contacts}
 
 
 @plan_group.command("daily")

@@ -325,7 +325,8 @@ def test_adapt_as_another_type_takes_that_types_contacts(tmp_path, capsys):
     """``plan adapt --type 20 --as-type 21``: #20 Writing Tripod's posture is only the start;
     the file is #21 Tripod Variation's (name, attributes, expected contacts), so the ring
     finger, a VF2 digit of #21 and not of #20, is one of the digits that close; the header
-    and notes name both files. An unknown --as-type exits 2."""
+    and notes name both files. An unknown --as-type exits 2; a written type whose expected
+    contacts are the template's is flagged on stderr, and only then."""
     from dexgrasp.cli import main
     assert main(["plan", "adapt", "prim_rod_pen", "--type", "20", "--as-type", "21",
                  "--no-pad", "--no-tune", "--out-dir", str(tmp_path)]) == 0
@@ -343,9 +344,16 @@ def test_adapt_as_another_type_takes_that_types_contacts(tmp_path, capsys):
     text = path.read_text()
     assert "grasp_library/feix/20_writing_tripod.yaml, as the grasp type of" in text
     assert "#20 Writing Tripod's posture as the starting shape" in data["notes"]
+    assert "expect the same contacts" not in capsys.readouterr().err
     assert main(["plan", "adapt", "prim_rod_pen", "--type", "20", "--as-type", "99",
                  "--no-pad", "--no-tune", "--out-dir", str(tmp_path)]) == 2
     assert "99" in capsys.readouterr().err
+    # #29 Stick and #32 Ventral expect the same links on the same stick: the user is told
+    # that the validation cannot tell the written type from the start's shape
+    assert main(["plan", "adapt", "prim_stick", "--type", "29", "--as-type", "32",
+                 "--no-pad", "--no-tune", "--out-dir", str(tmp_path)]) == 0
+    err = capsys.readouterr().err
+    assert "#29 Stick and #32 Ventral expect the same contacts" in err
 
 
 def test_adapt_as_another_type_runs_the_pad_step_by_that_type(monkeypatch):
