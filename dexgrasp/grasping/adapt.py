@@ -112,7 +112,7 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     template = load_posture(template_path)
     data = safe_load(Path(template_path).read_text())
     target = template
-    if as_type is not None:
+    if as_type is not None and Path(as_type).resolve() != Path(template_path).resolve():
         target = load_posture(as_type)
         typed = safe_load(Path(as_type).read_text())
         data["feix"] = typed["feix"]
@@ -254,6 +254,8 @@ def write_adapted(template_path, obj: str, out_dir, *, kin=None, **kw):
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     as_type = kw.get("as_type")
+    if as_type and Path(as_type).resolve() == Path(template_path).resolve():
+        as_type = kw["as_type"] = None        # the template's own type: a plain adapt
     path = out_dir / daily_file_name(Path(as_type or template_path).stem, obj)
     from dexgrasp.hand.spec import DEFAULT_SPEC_PATH
     from dexgrasp.library.posture import repo_relative
