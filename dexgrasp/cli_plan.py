@@ -123,10 +123,10 @@ def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad, 
     if obj not in load_catalog():
         from dexgrasp.errors import UnknownNameError
         raise UnknownNameError("object", obj, list(load_catalog()))
-    tpl = find_posture(int(feix_type) if str(feix_type).isdigit() else feix_type, library)
+    tpl = find_posture(feix_type, library)        # id, name or stem: feix_grasp parses it
     typed = None
     if as_type is not None:
-        target = find_posture(int(as_type) if str(as_type).isdigit() else as_type, library)
+        target = find_posture(as_type, library)
         typed = target.path
         if _contact_rule(target) == _contact_rule(tpl) and target.feix.id != tpl.feix.id:
             click.echo(f"note: #{tpl.feix.id} {tpl.feix.name} and #{target.feix.id} "
@@ -370,13 +370,14 @@ def plan_pad(files, dst_spec, seed, extra, sides, holds, write, as_json):
     hold = {}
     for opt in holds:
         name, _, deg = opt.partition("=")
+        name = name.strip()
         try:
-            hold[name.strip()] = float(deg)
+            hold[name] = float(deg)
         except ValueError:
             raise click.BadParameter(f"{opt!r}: give ACTUATOR=DEG, DEG a number",
                                      param_hint="--hold") from None
-        if name.strip() not in ACTUATOR_NAMES:
-            raise click.BadParameter(f"{opt!r}: unknown actuator {name.strip()!r}",
+        if name not in ACTUATOR_NAMES:
+            raise click.BadParameter(f"{opt!r}: unknown actuator {name!r}",
                                      param_hint="--hold")
     _resolve_files(files, dst_spec, write, as_json,
                    lambda data, dst, hc: synthesize_pad_grasp(data, dst, hc, seed=seed,

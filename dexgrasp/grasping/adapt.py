@@ -67,6 +67,13 @@ def support(mesh, d) -> float:
     return float(np.max(np.asarray(mesh.vertices) @ np.asarray(d, float)))
 
 
+def _other_type(template_path, as_type):
+    """``as_type`` unless it is ``template_path`` itself (then ``None``: a plain adapt)."""
+    if as_type is None or Path(as_type).resolve() == Path(template_path).resolve():
+        return None
+    return as_type
+
+
 def daily_file_name(feix_stem: str, obj: str) -> str:
     """``NN_snake_name__object.yaml``: the grasp type's stem, two underscores, the object."""
     return f"{feix_stem}__{obj}.yaml"
@@ -111,8 +118,9 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     from dexgrasp.library.posture import actuator_limits_deg, load_posture
     template = load_posture(template_path)
     data = safe_load(Path(template_path).read_text())
+    as_type = _other_type(template_path, as_type)
     target = template
-    if as_type is not None and Path(as_type).resolve() != Path(template_path).resolve():
+    if as_type is not None:
         target = load_posture(as_type)
         typed = safe_load(Path(as_type).read_text())
         data["feix"] = typed["feix"]
@@ -253,9 +261,7 @@ def write_adapted(template_path, obj: str, out_dir, *, kin=None, **kw):
     from dexgrasp.grasping.plan import dump_posture_text
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    as_type = kw.get("as_type")
-    if as_type and Path(as_type).resolve() == Path(template_path).resolve():
-        as_type = kw["as_type"] = None        # the template's own type: a plain adapt
+    as_type = _other_type(template_path, kw.get("as_type"))
     path = out_dir / daily_file_name(Path(as_type or template_path).stem, obj)
     from dexgrasp.hand.spec import DEFAULT_SPEC_PATH
     from dexgrasp.library.posture import repo_relative
