@@ -155,6 +155,62 @@ def test_support_function_of_a_sphere_is_its_radius():
         assert h == pytest.approx(0.020, abs=0.5e-3)
 
 
+def _box_part(lo_mm, hi_mm):
+    import trimesh
+    lo, hi = np.array(lo_mm) * 1e-3, np.array(hi_mm) * 1e-3
+    return trimesh.creation.box(extents=hi - lo, transform=transform((lo + hi) / 2))
+
+
+def test_near_extent_counts_only_what_the_hand_can_meet():
+    """The palm frame parallel to the object's (normal +x), 50 mm on the object's -x side:
+    a 32 mm bar across the palm (along y) reaches 16 mm towards it; a 130 mm block beyond
+    the palm's side does not count, one over the palm does; with nothing in the footprint,
+    the plain support."""
+    from dexgrasp.grasping.adapt import near_extent
+    box = (-0.043, 0.043, -0.005, 0.195)            # y_lo, y_hi, z_lo, z_hi [m]
+    T = np.eye(4)
+    T[:3, 3] = (-0.050, 0.0, -0.050)                # the bar 50 mm up the palm's z
+    bar = _box_part((-16, -150, -16), (16, 150, 16))
+    head_out = _box_part((-65, 120, -14), (65, 150, 14))     # palm y 120-150 mm
+    head_in = _box_part((-65, 20, -14), (65, 40, 14))        # palm y 20-40 mm
+    assert near_extent([bar], T, box) == pytest.approx(0.016, abs=1e-9)
+    assert near_extent([bar, head_out], T, box) == pytest.approx(0.016, abs=1e-9)
+    assert near_extent([bar, head_in], T, box) == pytest.approx(0.065, abs=1e-9)
+    assert max(support(m, [-1, 0, 0]) for m in (bar, head_out)) == pytest.approx(0.065)
+    far = T.copy()
+    far[:3, 3] = (-0.050, -0.5, -0.050)             # palm 0.5 m along y: nothing in its prism
+    assert near_extent([bar, head_out], far, box) == pytest.approx(0.065, abs=1e-9)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.floats(-np.pi, np.pi), st.floats(-0.03, 0.03), st.floats(-0.03, 0.03))
+def test_near_extent_of_an_object_inside_the_footprint_is_its_support(yaw, dy, dz):
+    """A sphere whose point nearest the palm lies inside the prism: clipping changes nothing
+    (any turn of the palm about its normal, any shift across it within the footprint)."""
+    from dexgrasp.grasping.adapt import _parts, near_extent
+    meshes, _ = _parts("prim_sphere_40")
+    box = (-0.043, 0.043, -0.005, 0.195)
+    T = transform(rpy=(yaw, 0.0, 0.0))              # turned about the palm normal, +x
+    T[:3, 3] = np.array([-0.05, 0.0, 0.0]) - T[:3, :3] @ np.array([0.0, dy, 0.09 + dz])
+    h = near_extent(meshes, T, box)
+    assert h == pytest.approx(max(support(m, -T[:3, 0]) for m in meshes), abs=1e-7)
+
+
+def test_adapting_a_wrap_to_a_hammer_ignores_its_head():
+    """#2 Small Diameter onto the hammer: the palm keeps the template's gap to the 32 mm handle
+    (3.5 mm back from the 25 mm primitive's, (32 - 25) / 2), not to the 130 mm head beyond
+    the palm's side, which had put it 52.5 mm back, out of the fingers' reach."""
+    tpl = LIB / "02_small_diameter.yaml"
+    post = load_posture(tpl)
+    n = post.hand_pose_T_object_palm[:3, 0]
+    data = adapt_posture(tpl, "hammer")
+    assert "palm moved 3.5 mm along its normal" in data["notes"]
+    moved = np.array(data["hand_pose"]["position_mm"]) * 1e-3 - \
+        post.hand_pose_T_object_palm[:3, 3]
+    if "backed off" not in data["notes"]:
+        assert moved @ n == pytest.approx(-0.0035, abs=0.2e-3)
+
+
 def test_adapting_to_the_template_object_keeps_the_pose():
     post = load_posture(LARGE)
     data = adapt_posture(LARGE, post.object)

@@ -7,8 +7,12 @@ depends on the object's size:
    objects' frames: bounding-box centre, z the symmetry or long axis, objects/README.md) and its
    position across the palm normal; along the palm normal ``n`` (+x of the palm) it moves so
    that the object's near face keeps the template's gap: ``p = p_t - n (h(-n) - h_t(-n))`` with
-   ``h(d) = max_v v.d`` the support function of the collision mesh. If the hand at the pregrasp
-   shape then overlaps the object, the palm backs off along ``-n`` in 1 mm steps.
+   ``h(d) = max_v v.d`` the support function of the collision mesh, clipped to the prism the
+   hand sweeps along ``n`` (:func:`hand_footprint`, :func:`near_extent`): a part beside the
+   hand, such as a hammer's head beyond the palm's side, does not set the gap (until
+   2026-12-24 the whole object's support did, and put the hammer's handle 52.5 mm beyond the
+   template's gap, out of the fingers' reach). If the hand at the pregrasp shape then
+   overlaps the object, the palm backs off along ``-n`` in 1 mm steps.
 2. **Closing (auto-grasp).** Each digit named in ``expected_contacts`` closes along its
    template path ``a(s) = a_pre + s (a_grasp - a_pre)`` (extrapolated past the template up to
    ``s_max``, within the actuator limits) until one of its links comes within ``touch_mm`` of
@@ -48,8 +52,8 @@ import numpy as np
 from dexgrasp.hand.names import ACTUATOR_NAMES
 from dexgrasp.yamlio import safe_load
 
-__all__ = ["adapt_posture", "support", "daily_file_name", "PAD_MAX_PENETRATION_MM",
-           "PAD_MAX_DISTANCE_MM"]
+__all__ = ["adapt_posture", "support", "near_extent", "hand_footprint", "daily_file_name",
+           "PAD_MAX_PENETRATION_MM", "PAD_MAX_DISTANCE_MM"]
 
 #: a pad-planner grasp replaces the kinematic fit only if no hand link is deeper than this in
 #: the object or in another hand link [mm] (the validation's own penetration bound) ...
@@ -65,6 +69,47 @@ _DIGIT_ACTS = {"thumb": ("thumb_cmc", "thumb_mcp", "thumb_ip"),
 def support(mesh, d) -> float:
     """Support function ``max_v v . d`` of a mesh's vertices [m] along unit ``d``."""
     return float(np.max(np.asarray(mesh.vertices) @ np.asarray(d, float)))
+
+
+#: margin of the hand's footprint beyond the palm's sides and the fingertips [m]
+FOOTPRINT_MARGIN_M = 5e-3
+
+
+def hand_footprint(spec) -> tuple[float, float, float, float]:
+    """The rectangle ``(y_lo, y_hi, z_lo, z_hi)`` [m] of the palm frame's y-z plane that the
+    palm and the straight fingers cover (palm width across, wrist face to the longest
+    fingertip along), widened by :data:`FOOTPRINT_MARGIN_M`: what the hand can meet when it
+    moves along its palm normal."""
+    half = spec.palm.width / 2 + FOOTPRINT_MARGIN_M
+    reach = max(spec.mounts[f].xyz[2] + sum(spec.digit(f).lengths)
+                for f in ("index", "middle", "ring", "little"))
+    return -half, half, -FOOTPRINT_MARGIN_M, reach + FOOTPRINT_MARGIN_M
+
+
+def near_extent(meshes, T_obj_palm, box) -> float:
+    """How far the object reaches towards the palm [m]: the support ``h(-n)`` (``n`` the
+    palm normal, +x of ``T_obj_palm``, the palm pose in the object frame) of the object's
+    convex parts clipped to the prism that ``box`` (:func:`hand_footprint`, a rectangle of
+    the palm's y-z plane) sweeps along ``n``; one linear program per part, over its faces'
+    half-spaces and the prism's four. So a part the hand cannot meet when it moves along its
+    normal (a hammer's head beyond the palm's side) does not push the palm off the part it
+    grasps. An object wholly outside the prism: the unclipped support."""
+    from scipy.optimize import linprog
+    T = np.asarray(T_obj_palm, float)
+    n, y, z, p = T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3]
+    y_lo, y_hi, z_lo, z_hi = box
+    # the prism as half-spaces a . v <= b
+    A_box = np.array([-y, y, -z, z])
+    b_box = np.array([-(y @ p + y_lo), y @ p + y_hi, -(z @ p + z_lo), z @ p + z_hi])
+    best = -np.inf
+    for m in meshes:
+        N = np.asarray(m.face_normals)
+        b = np.einsum("ij,ij->i", N, np.asarray(m.triangles)[:, 0])
+        res = linprog(n, A_ub=np.vstack([N, A_box]), b_ub=np.concatenate([b, b_box]),
+                      bounds=[(None, None)] * 3, method="highs")
+        if res.status == 0:                     # 2: the part lies outside the prism
+            best = max(best, float(-n @ res.x))
+    return best if np.isfinite(best) else max(support(m, -n) for m in meshes)
 
 
 def _other_type(template_path, as_type):
@@ -133,8 +178,9 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
 
     T = np.array(template.hand_pose_T_object_palm)
     n = T[:3, 0]
-    h_t = max(support(m, -n) for m in m_t)
-    h_n = max(support(m, -n) for m in m_n)
+    box = hand_footprint(kin.spec)
+    h_t = near_extent(m_t, T, box)
+    h_n = near_extent(m_n, T, box)
     T[:3, 3] = T[:3, 3] - n * (h_n - h_t)
 
     eff = effective_actuators(data["keyframes"])

@@ -4,27 +4,21 @@
 feix: {id: 3, name: Medium Wrap, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: banana
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-46.62, -86.9, -31.6]
+  position_mm: [-39.12, -86.9, -31.6]
   rpy_deg: [-70.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 43.35, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 80.84, index_pip: 57.1, middle_mcp: 37.59, middle_pip: 78.7, ring_mcp: 13.07, ring_pip: 79.33, little_mcp: 15.42, little_pip: 51.87}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 33.35, thumb_mcp: 25.0, thumb_ip: 80.0, index_mcp: 90.84, index_pip: 67.1, middle_mcp: 47.59, middle_pip: 88.7, ring_mcp: 23.07, ring_pip: 89.02, little_mcp: 25.42, little_pip: 61.87}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 5.73}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 51.31, thumb_mcp: 0.0, thumb_ip: 80.0, index_mcp: 88.34, index_pip: 63.36, middle_mcp: 63.57, middle_pip: 64.51, ring_mcp: 35.38, ring_pip: 63.96, little_mcp: 24.05, little_pip: 47.74}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 39.31, thumb_ip: 80.0, index_mcp: 100.34, index_pip: 75.36, middle_mcp: 75.57, middle_pip: 76.51, ring_mcp: 47.38, ring_pip: 75.96, little_mcp: 36.05, little_pip: 59.74}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Feix #3 Medium Wrap adapted from 03_medium_wrap.yaml (prim_cylinder_medium) to banana by
-  `dexgrasp plan adapt`: palm moved 10.5 mm along its normal; auto-grasp closing fraction per
-  digit {'thumb': 1.04, 'index': 0.92, 'middle': 0.92, 'ring': 1.0, 'little': 1.4} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 0, 5 screened rollouts): squeeze file deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc,
-  index_mcp, index_pip, middle_mcp, middle_pip, ring_mcp, ring_pip, little_mcp, little_pip
-  stalled; full-protocol result FAIL: VF2: 3 of ['index_proximal', 'index_middle',
-  'index_distal', 'middle_proximal', 'middle_middle', 'middle_distal', 'ring_proximal',
-  'ring_middle', 'ring_distal', 'little_proximal', 'little_middle', 'little_distal'] touch the
-  object (index_distal, ring_distal, little_distal; digits index, little ....
+  `dexgrasp plan adapt`: palm moved -0.9 mm along its normal; auto-grasp closing fraction per
+  digit {'thumb': 1.04, 'index': 0.96, 'middle': 0.96, 'ring': 1.04, 'little': 1.36} (1 = the
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Chosen by `dexgrasp
+  plan daily --search` (protocol dexgrasp): #3 passed (drift 0.2 mm).

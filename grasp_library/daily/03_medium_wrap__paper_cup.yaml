@@ -4,26 +4,21 @@
 feix: {id: 3, name: Medium Wrap, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: paper_cup
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-58.6, -86.9, -31.6]
+  position_mm: [-61.24, -86.9, -31.6]
   rpy_deg: [-70.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
-  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 8.0}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 67.68, thumb_mcp: 0.0, thumb_ip: 48.0, index_mcp: 65.49, index_pip: 44.88, middle_mcp: 45.71, middle_pip: 43.01, ring_mcp: 24.64, ring_pip: 36.9, little_mcp: 21.68, little_pip: 22.04}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.68, thumb_ip: 60.0, index_mcp: 77.49, index_pip: 56.88, middle_mcp: 57.71, middle_pip: 55.01, ring_mcp: 36.64, ring_pip: 48.9, little_mcp: 33.68, little_pip: 34.04}}
+  - {stage: pregrasp, duration_s: 0.6, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 90, index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 5.73}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: 33.0, thumb_cmc: 67.68, thumb_mcp: 0.0, thumb_ip: 48.0, index_mcp: 65.49, index_pip: 44.88, middle_mcp: 45.71, middle_pip: 43.01, ring_mcp: 24.64, ring_pip: 36.9, little_mcp: 14.35, little_pip: 22.46}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 55.68, thumb_ip: 60.0, index_mcp: 77.49, index_pip: 56.88, middle_mcp: 57.71, middle_pip: 55.01, ring_mcp: 36.64, ring_pip: 48.9, little_mcp: 26.35, little_pip: 34.46}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 2}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Feix #3 Medium Wrap adapted from 03_medium_wrap.yaml (prim_cylinder_medium) to paper_cup by
-  `dexgrasp plan adapt`: palm moved 22.5 mm along its normal; auto-grasp closing fraction per
-  digit {'thumb': 0.6, 'index': 0.68, 'middle': 0.64, 'ring': 0.6, 'little': 0.4} (1 = the
-  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp plan
-  tune` (protocol dexgrasp, seed 3, 2 screened rollouts): squeeze file deg, offset (0.0, 0.0,
-  0.0) mm, finger abduction x1, thumb_abd +0 deg, little closed +8 deg further; full-protocol
-  result PASS. Approach cleared by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm;
-  closest +2.4 mm before, +2.5 mm after): opened the pregrasp little x0.97. Approach cleared
-  by `dexgrasp plan approach` (margin 2.5 mm, palm 0.5 mm; closest +1.6 mm before, +2.4 mm
-  after): opened the pregrasp little x0.82.
+  `dexgrasp plan adapt`: palm moved 21.2 mm along its normal; auto-grasp closing fraction per
+  digit {'thumb': 0.6, 'index': 0.68, 'middle': 0.64, 'ring': 0.6, 'little': 0.64} (1 = the
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Chosen by `dexgrasp
+  plan daily --search` (protocol dexgrasp): #3 passed (drift 0.4 mm).

@@ -5,29 +5,21 @@
 feix: {id: 2, name: Small Diameter, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: hammer
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-85.1, -84.6, -0.8]
+  position_mm: [-36.1, -84.6, -0.8]
   rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -48.0, thumb_cmc: 8.32, thumb_mcp: 72.59, thumb_ip: 80.0, index_mcp: 91.15, index_pip: 63.72, middle_mcp: 91.27, middle_pip: 63.72, ring_mcp: 72.59, ring_pip: 60.52, little_mcp: 120.0, little_pip: 89.02}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 0.0, thumb_mcp: 84.59, thumb_ip: 80.0, index_mcp: 101.15, index_pip: 75.72, middle_mcp: 101.27, middle_pip: 75.72, ring_mcp: 82.59, ring_pip: 72.52, little_mcp: 120.0, little_pip: 89.02, thumb_abd: -48.0}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -59.06, thumb_cmc: 57.21, thumb_mcp: 70.49, thumb_ip: 52.75, index_mcp: 111.2, index_pip: 80.52, middle_mcp: 111.2, middle_pip: 80.52, ring_mcp: 82.84, ring_pip: 81.88, little_mcp: 55.01, little_pip: 80.15}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 45.21, thumb_mcp: 82.49, thumb_ip: 64.75, index_mcp: 120.0, index_pip: 89.02, middle_mcp: 120.0, middle_pip: 89.02, ring_mcp: 94.84, ring_pip: 89.02, little_mcp: 67.01, little_pip: 89.02}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Feix #2 Small Diameter adapted from 02_small_diameter.yaml (prim_cylinder_small) to hammer
-  by `dexgrasp plan adapt`: palm moved 52.5 mm along its normal; auto-grasp closing fraction
-  per digit {'thumb': 1.8, 'index': 0.72, 'middle': 0.72, 'ring': 0.68, 'little': 1.8} (1 =
-  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Tuned by `dexgrasp
-  plan tune` (protocol dexgrasp, seed 0, hand dexgrasp/hand/data/dexlink_opposed_thumb.yaml, 4
-  screened rollouts): squeeze file deg, offset (0.0, 0.0, 0.0) mm, finger abduction x1,
-  thumb_abd +0 deg, squeeze 10 deg past where thumb_cmc, index_mcp, middle_mcp, ring_mcp
-  stalled; full-protocol result FAIL: VF1: 0 of ['palm', 'thumb_metacarpal', 'thumb_proximal',
-  'thumb_distal'] touch the object (none; digits none), need 1 link(s) on 1 digit(s); VF2: 0
-  of ['index_proximal', 'index_middle', 'index_distal', 'middle_proximal', 'middle_middle',
-  'middle_distal', 'ring_proximal', 'ring_middle' .... Pregrasp cleared by `dexgrasp plan
-  pregrasp` (clearance 0.5 mm; the first keyframe put palm-thumb_proximal into each other,
-  deepest 3.98 mm): thumb_abd -48 -> -56.94 deg.
+  by `dexgrasp plan adapt`: palm moved 3.5 mm along its normal; auto-grasp closing fraction
+  per digit {'thumb': 0.92, 'index': 0.92, 'middle': 0.92, 'ring': 0.92, 'little': 0.92} (1 =
+  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Chosen by `dexgrasp
+  plan daily --search` (protocol dexgrasp): #2 passed (drift 1.0 mm).

@@ -5,21 +5,21 @@
 feix: {id: 2, name: Small Diameter, category: power, opposition: palm, virtual_fingers: "2-5", thumb: abducted}
 object: pliers
 hand_pose:            # the palm frame in the object frame
-  position_mm: [-47.6, -84.6, -0.8]
+  position_mm: [-41.74, -84.6, -0.8]
   rpy_deg: [-90.0, 0.0, 0.0]
 approach:
   offset_mm: [-40, 0, 0]
   duration_s: 0.5
 keyframes:
   - {stage: pregrasp, duration_s: 0.6, actuators_deg: {index_mcp: 10, middle_mcp: 10, ring_mcp: 10, little_mcp: 10, thumb_abd: -56.94, thumb_cmc: 95.0, thumb_mcp: 0.0, thumb_ip: 44.79}}
-  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -59.06, thumb_cmc: 37.49, thumb_mcp: 100.0, thumb_ip: 56.9, index_mcp: 93.6, index_pip: 66.52, middle_mcp: 93.6, middle_pip: 66.52, ring_mcp: 73.34, ring_pip: 71.2, little_mcp: 53.05, little_pip: 76.67}}
-  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 25.49, thumb_mcp: 100.0, thumb_ip: 68.9, index_mcp: 105.6, index_pip: 78.52, middle_mcp: 105.6, middle_pip: 78.52, ring_mcp: 85.34, ring_pip: 83.2, little_mcp: 65.05, little_pip: 88.67}}
+  - {stage: grasp, duration_s: 1.0, actuators_deg: {thumb_abd: -59.06, thumb_cmc: 37.49, thumb_mcp: 100.0, thumb_ip: 56.9, index_mcp: 98.0, index_pip: 70.02, middle_mcp: 98.0, middle_pip: 70.02, ring_mcp: 76.5, ring_pip: 74.76, little_mcp: 53.05, little_pip: 76.67}}
+  - {stage: squeeze, duration_s: 0.5, actuators_deg: {thumb_cmc: 25.49, thumb_mcp: 100.0, thumb_ip: 68.9, index_mcp: 110.0, index_pip: 82.02, middle_mcp: 110.0, middle_pip: 82.02, ring_mcp: 88.5, ring_pip: 86.76, little_mcp: 65.05, little_pip: 88.67}}
 expected_contacts:
   - {vf: 1, links: [palm, thumb_metacarpal, thumb_proximal, thumb_distal], min: 1}
   - {vf: 2, links: [index_proximal, index_middle, index_distal, middle_proximal, middle_middle, middle_distal, ring_proximal, ring_middle, ring_distal, little_proximal, little_middle, little_distal], min: 4, min_digits: 4}
 notes: >-
   Feix #2 Small Diameter adapted from 02_small_diameter.yaml (prim_cylinder_small) to pliers
-  by `dexgrasp plan adapt`: palm moved 15.0 mm along its normal; auto-grasp closing fraction
-  per digit {'thumb': 1.4, 'index': 0.76, 'middle': 0.76, 'ring': 0.8, 'little': 0.88} (1 =
-  the template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Chosen by `dexgrasp
-  plan daily --search` (protocol dexgrasp): #2 passed (drift 1.9 mm).
+  by `dexgrasp plan adapt`: palm moved 9.1 mm along its normal; auto-grasp closing fraction
+  per digit {'thumb': 1.4, 'index': 0.8, 'middle': 0.8, 'ring': 0.84, 'little': 0.88} (1 = the
+  template's grasp, 1.8 = never touched); squeeze 12 deg past contact. Chosen by `dexgrasp
+  plan daily --search` (protocol dexgrasp): #2 passed (drift 1.7 mm).
