@@ -49,7 +49,7 @@ from pathlib import Path
 import fcl
 import numpy as np
 
-from dexgrasp.hand.names import ACTUATOR_NAMES
+from dexgrasp.hand.names import ACTUATOR_NAMES, LONG_FINGERS
 from dexgrasp.yamlio import safe_load
 
 __all__ = ["adapt_posture", "support", "near_extent", "hand_footprint", "daily_file_name",
@@ -82,7 +82,7 @@ def hand_footprint(spec) -> tuple[float, float, float, float]:
     moves along its palm normal."""
     half = spec.palm.width / 2 + FOOTPRINT_MARGIN_M
     reach = max(spec.mounts[f].xyz[2] + sum(spec.digit(f).lengths)
-                for f in ("index", "middle", "ring", "little"))
+                for f in LONG_FINGERS)
     return -half, half, -FOOTPRINT_MARGIN_M, reach + FOOTPRINT_MARGIN_M
 
 
