@@ -93,7 +93,8 @@ def near_extent(meshes, T_obj_palm, box) -> float:
     the palm's y-z plane) sweeps along ``n``; one linear program per part, over its faces'
     half-spaces and the prism's four. So a part the hand cannot meet when it moves along its
     normal (a hammer's head beyond the palm's side) does not push the palm off the part it
-    grasps. An object wholly outside the prism: the unclipped support."""
+    grasps. A part whose program has no answer counts with its whole support; an object
+    wholly outside the prism: the unclipped support."""
     from scipy.optimize import linprog
     T = np.asarray(T_obj_palm, float)
     n, y, z, p = T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3]
@@ -107,8 +108,10 @@ def near_extent(meshes, T_obj_palm, box) -> float:
         b = np.einsum("ij,ij->i", N, np.asarray(m.triangles)[:, 0])
         res = linprog(n, A_ub=np.vstack([N, A_box]), b_ub=np.concatenate([b, b_box]),
                       bounds=[(None, None)] * 3, method="highs")
-        if res.status == 0:                     # 2: the part lies outside the prism
+        if res.status == 0:
             best = max(best, float(-n @ res.x))
+        elif res.status != 2:                   # 2: the part lies outside the prism
+            best = max(best, support(m, -n))    # no answer: the part's whole support
     return best if np.isfinite(best) else max(support(m, -n) for m in meshes)
 
 
