@@ -96,6 +96,8 @@ def near_extent(meshes, T_obj_palm, box) -> float:
     grasps. A part whose program has no answer counts with its whole support; an object
     wholly outside the prism: the unclipped support."""
     from scipy.optimize import linprog
+
+    from dexgrasp.grasping.thumb import _face_planes
     T = np.asarray(T_obj_palm, float)
     n, y, z, p = T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3]
     y_lo, y_hi, z_lo, z_hi = box
@@ -103,9 +105,8 @@ def near_extent(meshes, T_obj_palm, box) -> float:
     A_box = np.array([-y, y, -z, z])
     b_box = np.array([-(y @ p + y_lo), y @ p + y_hi, -(z @ p + z_lo), z @ p + z_hi])
     best = -np.inf
-    for m in meshes:
-        N = np.asarray(m.face_normals)
-        b = np.einsum("ij,ij->i", N, np.asarray(m.triangles)[:, 0])
+    for m, (N, on_face) in zip(meshes, _face_planes(meshes), strict=True):
+        b = np.einsum("ij,ij->i", N, on_face)
         res = linprog(n, A_ub=np.vstack([N, A_box]), b_ub=np.concatenate([b, b_box]),
                       bounds=[(None, None)] * 3, method="highs")
         if res.status == 0:
