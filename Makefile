@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out/demo
 WORKERS ?= 2
 
-.PHONY: demo daily daily-opposed opposed robustness test test-all bench bench-grasp lint clean setup
+.PHONY: demo daily daily-opposed opposed robustness test test-all bench bench-grasp bench-objects lint clean setup
 
 setup: $(STAMP)
 
@@ -74,6 +74,9 @@ bench: $(STAMP)
 
 bench-grasp: $(STAMP)
 	$(PY) benchmarks/bench_grasp.py --physics-files 11 --profile-files 4
+
+bench-objects: $(STAMP)
+	$(PY) benchmarks/bench_decomposition.py
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check dexgrasp tests benchmarks

@@ -381,6 +381,7 @@ cli.add_command(compare_cmd)
 cli.add_command(__import__("dexgrasp.cli_library").cli_library.library_group)
 __import__("dexgrasp.cli_grasp")  # adds `library check` to the library group
 cli.add_command(__import__("dexgrasp.cli_plan").cli_plan.plan_group)
+cli.add_command(__import__("dexgrasp.cli_objects").cli_objects.objects_group)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -42,7 +42,7 @@ __all__ = ["RunResult", "NoProgress", "run_experiment", "read_trials", "load_man
 
 MANIFEST, TRIALS, SUMMARY = "manifest.json", "trials.jsonl", "summary.json"
 _DISTS = ("dexgrasp", "numpy", "scipy", "pybullet", "trimesh", "python-fcl", "click", "pyyaml",
-          "matplotlib")
+          "matplotlib", "coacd")
 
 
 @dataclass

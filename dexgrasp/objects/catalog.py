@@ -27,7 +27,8 @@ from dexgrasp.errors import SpecError, UnknownNameError
 from dexgrasp.yamlio import Located, load_yaml
 
 __all__ = ["CATEGORIES", "SOURCE_KINDS", "FEIX_GRASPS", "SHAPES", "ShapeDef", "ObjectSpec",
-           "objects_dir", "catalog_path", "load_catalog", "list_objects", "object_urdf"]
+           "objects_dir", "catalog_path", "load_catalog", "list_objects", "object_urdf",
+           "load_mesh_file", "DECOMPOSITIONS"]
 
 CATEGORIES = ("taxonomy_primitive", "daily")
 #: how trustworthy ``source`` is: a published standard, a manufacturer datasheet, published
@@ -47,7 +48,15 @@ FEIX_GRASPS = {
     32: "ventral", 33: "inferior_pincer",
 }
 _KEYS = {"name", "category", "shape", "dimensions", "mass_g", "material", "friction", "source",
-         "source_kind", "feix", "notes", "density_g_cm3", "fill_fraction"}
+         "source_kind", "feix", "notes", "density_g_cm3", "fill_fraction", "mesh"}
+#: the ``mesh:`` mapping of a ``shape: mesh`` object
+_MESH_KEYS = {"file", "unit_mm", "decomposition", "concavity"}
+#: a mesh's bounding box may differ from the stated dimensions by this much [m] or fraction
+MESH_DIM_TOL_M, MESH_DIM_TOL_FRAC = 1.0e-3, 0.02
+#: convex decompositions of a non-convex mesh and their default concavity thresholds:
+#: CoACD's ``threshold`` (Wei et al., SIGGRAPH 2022; what DexGraspNet and BODex use) and
+#: PyBullet's V-HACD ``concavity`` (faster, looser)
+DECOMPOSITIONS = {"coacd": 0.05, "vhacd": 0.0025}
 _REQUIRED = ("category", "shape", "dimensions", "mass_g", "material", "friction", "source",
              "source_kind", "feix")
 _NAME_RE = re.compile(r"^[a-z][a-z0-9]*(_[a-z0-9]+)*$")
@@ -217,6 +226,10 @@ for _name, _head in (("spoon", "an ellipsoidal bowl (modelled solid)"), ("fork",
                         rule=lambda d: _need(d["head_length"] < d["length"],
                                              "head_length must be < length"))
 del _name, _head
+SHAPES["mesh"] = _sh("length width height", lambda d: (d["length"], d["width"], d["height"]),
+                     "a mesh file (`mesh.file` in the object's folder) scaled by `mesh.unit_mm` "
+                     "and centred on its bounding box; one convex part if it is convex, else "
+                     "the convex parts of its CoACD (or V-HACD) decomposition")
 
 
 @dataclass(frozen=True)
@@ -239,6 +252,12 @@ class ObjectSpec:
     notes: str = ""
     density_kg_m3: float | None = None
     fill_fraction: float | None = None
+    #: ``shape: mesh`` only: the source mesh file (absolute path), its length unit [m], the
+    #: convex decomposition (:data:`DECOMPOSITIONS`) and its concavity threshold
+    mesh_path: str | None = None
+    mesh_unit_m: float | None = None
+    mesh_decomposition: str | None = None
+    mesh_concavity: float | None = None
 
     def __hash__(self) -> int:  # dims is a read-only mapping; the name identifies the object
         return hash((self.name, self.shape, self.mass_kg))
@@ -316,6 +335,7 @@ def _parse(doc: Located, i: int, e) -> ObjectSpec:
     if not isinstance(feix, list) or not feix or any(
             isinstance(g, bool) or not isinstance(g, int) or g not in FEIX_GRASPS for g in feix):
         raise doc.error(p + ("feix",), "must be a non-empty list of Feix numbers 1..33")
+    mesh = _parse_mesh(doc, p, e, name, dims)
     printed = [k for k in ("density_g_cm3", "fill_fraction") if k in e]
     if len(printed) == 1:
         raise doc.error(p + (printed[0],), "density_g_cm3 and fill_fraction go together")
@@ -329,7 +349,73 @@ def _parse(doc: Located, i: int, e) -> ObjectSpec:
         source_kind=e["source_kind"], feix=tuple(sorted(set(feix))),
         notes=str(e.get("notes", "") or "").strip(),
         density_kg_m3=_num(doc, p + ("density_g_cm3",), e["density_g_cm3"]) * 1e3
-        if printed else None, fill_fraction=fill)
+        if printed else None, fill_fraction=fill, **mesh)
+
+
+def load_mesh_file(path: str | Path):
+    """A mesh file (any format trimesh reads: STL, OBJ, PLY, OFF, GLB...) as one
+    ``trimesh.Trimesh`` in the file's own units; :class:`SpecError` naming the file if it
+    cannot be read or holds no triangles."""
+    p = Path(path)
+    try:
+        return _load_mesh(str(p.resolve()), p.stat().st_mtime).copy()
+    except OSError as exc:
+        raise SpecError(f"cannot read mesh: {exc.strerror}", file=str(p)) from None
+
+
+@lru_cache(maxsize=16)
+def _load_mesh(path: str, mtime: float):
+    import trimesh
+    try:
+        m = trimesh.load(path, force="mesh")
+    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds on a bad file
+        raise SpecError(f"cannot read mesh: {exc}", file=path) from None
+    if not isinstance(m, trimesh.Trimesh) or len(m.faces) == 0:
+        raise SpecError("the file holds no triangles", file=path)
+    return m
+
+
+def _parse_mesh(doc: Located, p: tuple, e: dict, name: str, dims: dict) -> dict:
+    """The ``mesh:`` mapping of a ``shape: mesh`` entry, its file checked against the stated
+    dimensions; ``{}`` for the other shapes."""
+    if e["shape"] != "mesh":
+        if "mesh" in e:
+            raise doc.error(p + ("mesh",), "only a 'shape: mesh' object takes a mesh file")
+        return {}
+    m = e.get("mesh")
+    if not isinstance(m, dict) or "file" not in m:
+        raise doc.error(p + ("mesh",), "shape 'mesh' needs 'mesh: {file: NAME, unit_mm: U}'")
+    for k in m:
+        if k not in _MESH_KEYS:
+            raise doc.error(p + ("mesh", k),
+                            f"unknown field; valid: {', '.join(sorted(_MESH_KEYS))}")
+    f = m["file"]
+    if not isinstance(f, str) or not f or Path(f).name != f:
+        raise doc.error(p + ("mesh", "file"), f"must be a file name in objects/{name}/, got {f!r}")
+    unit = _num(doc, p + ("mesh", "unit_mm"), m.get("unit_mm", 1.0)) * 1e-3
+    method = m.get("decomposition", "coacd")
+    if method not in DECOMPOSITIONS:
+        raise doc.error(p + ("mesh", "decomposition"), f"unknown decomposition {method!r}; "
+                        f"valid: {', '.join(DECOMPOSITIONS)}")
+    conc = _num(doc, p + ("mesh", "concavity"), m.get("concavity", DECOMPOSITIONS[method]))
+    if conc > 1:
+        raise doc.error(p + ("mesh", "concavity"), "must be <= 1")
+    path = Path(doc.file).resolve().parent / name / f
+    if not path.is_file():
+        raise doc.error(p + ("mesh", "file"), f"no file {path}")
+    try:
+        ext = load_mesh_file(path).extents * unit
+    except SpecError as exc:
+        raise doc.error(p + ("mesh", "file"), f"{path}: {exc.message}") from None
+    want = [dims["length"], dims["width"], dims["height"]]
+    if any(abs(a - b) > max(MESH_DIM_TOL_M, MESH_DIM_TOL_FRAC * b) for a, b in zip(ext, want,
+                                                                                strict=True)):
+        got = " x ".join(f"{v * 1e3:.1f}" for v in ext)
+        raise doc.error(p + ("dimensions",), f"the mesh measures {got} mm (x y z) at unit_mm "
+                        f"{unit * 1e3:g}; length_mm, width_mm, height_mm must match it within "
+                        f"1 mm or 2 %")
+    return {"mesh_path": str(path), "mesh_unit_m": unit, "mesh_decomposition": method,
+            "mesh_concavity": conc}
 
 
 @lru_cache(maxsize=8)

@@ -6,6 +6,13 @@ built with trimesh; ``visual.obj`` is their concatenation, ``collision.obj`` (on
 collision is exact. Mass properties come from the parts at uniform density scaled to the
 catalog mass (parts only touch, except for small overlaps where a handle meets a body).
 
+A ``shape: mesh`` object (a user's file, ``dexgrasp objects add``) is the file scaled to metres
+and centred on its bounding box: ``visual.obj`` is that mesh; its collision parts are the mesh
+itself when it is closed and convex, else the convex hulls of the parts of its decomposition
+(``mesh.decomposition``: CoACD with seed 0, the default, or PyBullet's V-HACD; at the
+catalog's ``mesh.concavity``; deterministic for an input, though another CPU may round
+differently); its mass properties come from the mesh when it is closed, else from the parts.
+
 ``python -m dexgrasp.objects.generate [NAME ...] [--out DIR] [--check]``; ``--check``
 regenerates into a temporary folder and exits 1 if the committed files differ.
 """
@@ -13,21 +20,31 @@ regenerates into a temporary folder and exits 1 if the committed files differ.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import json
+import os
 import re
 import sys
 import tempfile
-from functools import cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 import numpy as np
 import trimesh
 
 from dexgrasp.errors import InputError, UnknownNameError
-from dexgrasp.objects.catalog import FEIX_GRASPS, SHAPES, ObjectSpec, load_catalog, objects_dir
+from dexgrasp.objects.catalog import (
+    FEIX_GRASPS,
+    SHAPES,
+    ObjectSpec,
+    load_catalog,
+    load_mesh_file,
+    objects_dir,
+)
 
-__all__ = ["build_mesh_parts", "generate_object", "generate_all", "check_generated", "main"]
+__all__ = ["build_mesh_parts", "mesh_source", "generate_object", "generate_all",
+           "check_generated", "main"]
 
 TABLE_BEGIN, TABLE_END = "<!-- BEGIN OBJECT TABLE -->", "<!-- END OBJECT TABLE -->"
 _RGBA = [("pla", "0.20 0.45 0.85 1"), ("felt", "0.80 0.90 0.20 1"), ("rubber", "0.15 0.15 0.15 1"),
@@ -261,12 +278,96 @@ _BUILDERS = {
     "wrench": _b_wrench,
     "spoon": _utensil(True), "fork": _utensil(False), "knife": _utensil(False),
     "toothbrush": _utensil(False),
+    "mesh": None,                      # a mesh file: _mesh_parts
 }
 assert set(_BUILDERS) == set(SHAPES), "every catalog shape needs a builder"
 
 
+def mesh_source(spec: ObjectSpec) -> trimesh.Trimesh:
+    """A ``shape: mesh`` object's source mesh in metres, centred on its bounding box."""
+    m = load_mesh_file(spec.mesh_path)
+    m.apply_scale(spec.mesh_unit_m)
+    m.apply_translation(-(m.bounds[0] + m.bounds[1]) / 2)
+    return m
+
+
+@contextlib.contextmanager
+def _quiet_fd(fd: int = 1):
+    """Silence a C library's writes to file descriptor ``fd`` (V-HACD prints its progress)."""
+    sys.stdout.flush()
+    saved = os.dup(fd)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), fd)
+        yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+
+
+def _obj_groups(text: str) -> list[np.ndarray]:
+    """The vertex sets of an OBJ text's ``o`` groups (V-HACD writes one group per part)."""
+    verts, groups, cur = [], [], None
+    for ln in text.splitlines():
+        if ln.startswith("o ") or cur is None and ln.startswith("v "):
+            cur = []
+            groups.append(cur)
+        if ln.startswith("v "):
+            verts.append([float(x) for x in ln.split()[1:4]])
+            cur.append(len(verts) - 1)
+    v = np.asarray(verts, float)
+    return [v[g] for g in groups if len(g) >= 4]
+
+
+@lru_cache(maxsize=8)
+def _decompose(obj_text: str, method: str, concavity: float) -> tuple[np.ndarray, ...]:
+    """The vertex sets [m] of the convex parts of the mesh in ``obj_text`` (memoised: a
+    regeneration in the same process, as ``--check`` does, reuses them; both methods are
+    deterministic, CoACD with its seed fixed at 0)."""
+    if method == "coacd":
+        import coacd
+        m = _obj_mesh(obj_text)
+        coacd.set_log_level("error")
+        with _quiet_fd():
+            res = coacd.run_coacd(coacd.Mesh(np.asarray(m.vertices), np.asarray(m.faces)),
+                                  threshold=concavity, seed=0)
+        return tuple(np.asarray(v, float) for v, _ in res if len(v) >= 4)
+    import pybullet as pb
+    with tempfile.TemporaryDirectory(prefix="dexgrasp-vhacd-") as tmp:
+        src, out = Path(tmp) / "in.obj", Path(tmp) / "out.obj"
+        src.write_text(obj_text)
+        with _quiet_fd():
+            pb.vhacd(str(src), str(out), str(Path(tmp) / "log.txt"), resolution=100000,
+                     concavity=concavity, maxNumVerticesPerCH=64)
+        return tuple(_obj_groups(out.read_text())) if out.is_file() else ()
+
+
+def _mesh_parts(spec: ObjectSpec) -> list[trimesh.Trimesh]:
+    """The convex parts of a mesh object: the mesh itself when it is a closed convex
+    surface, else the hulls of the parts of its decomposition (CoACD, or PyBullet's V-HACD in
+    voxel mode at resolution 1e5), at the catalog's concavity threshold."""
+    m = mesh_source(spec)
+    if m.is_watertight and m.is_convex:
+        return [m]
+    groups = _decompose(_obj_text([m], "source"), spec.mesh_decomposition,
+                        float(spec.mesh_concavity))
+    parts = []
+    for g in groups:
+        try:
+            h = trimesh.convex.convex_hull(g)
+        except Exception:  # noqa: BLE001 - qhull rejects a flat or degenerate group
+            continue
+        if h.volume > 0:
+            parts.append(h)
+    if not parts:
+        raise InputError(f"{spec.mesh_path}: the convex decomposition gave no solid part")
+    return parts
+
+
 def build_mesh_parts(spec: ObjectSpec) -> list[trimesh.Trimesh]:
     """The object's convex parts [m], translated so the bounding-box centre is the origin."""
+    if spec.shape == "mesh":       # already centred on the source's box
+        return _mesh_parts(spec)
     parts = _BUILDERS[spec.shape](dict(spec.dims))
     lo = np.min([p.bounds[0] for p in parts], axis=0)
     hi = np.max([p.bounds[1] for p in parts], axis=0)
@@ -377,6 +478,10 @@ def _readme(spec: ObjectSpec, meta: dict) -> str:
             f"the simulated world may apply its own shared friction model instead)\n"
             f"- Source ({spec.source_kind}): {spec.source}\n- Feix grasp types: {feix}\n"
             + (f"- Notes: {spec.notes}\n" if spec.notes else "") + printed +
+            (f"- Mesh source: `{Path(spec.mesh_path).name}` (1 file unit = "
+             f"{spec.mesh_unit_m * 1e3:g} mm); convex parts by {spec.mesh_decomposition}, "
+             f"concavity threshold {spec.mesh_concavity:g}\n"
+             if spec.mesh_path else "") +
             f"\nMesh: bounding box {ext} mm, volume {meta['volume_cm3']:g} cm^3, "
             f"{meta['visual_vertices']} visual vertices, {meta['collision_parts']} convex "
             f"collision part(s) ({files}).\nFrame: origin at the bounding-box centre (see "
@@ -387,8 +492,13 @@ def _readme(spec: ObjectSpec, meta: dict) -> str:
 def generate_object(spec: ObjectSpec, out_dir: Path) -> Path:
     """Write one object's folder ``out_dir/<name>/``; returns the folder."""
     parts = build_mesh_parts(spec)
-    visual = trimesh.util.concatenate(parts)
-    vol, com, inertia = _mass_properties(parts, spec.mass_kg)
+    if spec.shape == "mesh":
+        visual = mesh_source(spec)
+        closed = visual.is_watertight and visual.is_volume    # else the parts give the mass
+        vol, com, inertia = _mass_properties([visual] if closed else parts, spec.mass_kg)
+    else:
+        visual = trimesh.util.concatenate(parts)
+        vol, com, inertia = _mass_properties(parts, spec.mass_kg)
     folder = Path(out_dir) / spec.name
     folder.mkdir(parents=True, exist_ok=True)
     for old in folder.glob("collision*.obj"):
@@ -502,6 +612,8 @@ def check_generated(out_dir: Path | None = None, names=None) -> list[str]:
         for n in names or catalog:
             fresh = {p.name: p for p in (Path(tmp) / n).iterdir()}
             have = {p.name: p for p in (out / n).iterdir()} if (out / n).is_dir() else {}
+            if catalog[n].mesh_path:                    # the source mesh is an input
+                have.pop(Path(catalog[n].mesh_path).name, None)
             problems += [f"{n}/{f}: missing" for f in sorted(set(fresh) - set(have))]
             problems += [f"{n}/{f}: not generated by the catalog" for f in
                          sorted(set(have) - set(fresh))]
