@@ -16,6 +16,7 @@ import shutil
 from pathlib import Path
 
 import click
+import numpy as np
 
 __all__ = ["objects_group"]
 
@@ -47,13 +48,14 @@ def objects_list(category, as_json):
 
 
 def _entry_yaml(name, category, ext_mm, mass_g, material, friction, source, source_kind, feix,
-                fname, unit_mm, decomposition, concavity, notes) -> str:
+                fname, unit_mm, rpy_deg, decomposition, concavity, notes) -> str:
     q = json.dumps       # a JSON string is a valid YAML double-quoted scalar
     lines = [f"  - name: {name}", f"    category: {category}", "    shape: mesh",
              f"    dimensions: {{length_mm: {ext_mm[0]:.2f}, width_mm: {ext_mm[1]:.2f}, "
              f"height_mm: {ext_mm[2]:.2f}}}",
-             f"    mesh: {{file: {q(fname)}, unit_mm: {unit_mm:g}, decomposition: "
-             f"{decomposition}, concavity: {concavity:g}}}",
+             f"    mesh: {{file: {q(fname)}, unit_mm: {unit_mm:g}, "
+             + (f"rpy_deg: [{', '.join(f'{a:g}' for a in rpy_deg)}], " if any(rpy_deg) else "")
+             + f"decomposition: {decomposition}, concavity: {concavity:g}}}",
              f"    mass_g: {mass_g:g}", f"    material: {q(material)}",
              f"    friction: {friction:g}", f"    source: {q(source)}",
              f"    source_kind: {source_kind}", f"    feix: [{', '.join(map(str, feix))}]"]
@@ -73,6 +75,11 @@ def _entry_yaml(name, category, ext_mm, mass_g, material, friction, source, sour
 @click.option("--unit-mm", type=click.FloatRange(min=0, min_open=True), default=1.0,
               show_default=True, help="Length of one mesh-file unit [mm]: 1 for a file in "
                                       "millimetres, 1000 for metres, 25.4 for inches.")
+@click.option("--rpy-deg", type=(float, float, float), default=(0.0, 0.0, 0.0), show_default=True,
+              metavar="R P Y",
+              help="Turn the file's axes into the object's: roll, pitch, yaw [deg] about the "
+                   "fixed x, y, z axes (R = Rz Ry Rx, URDF's convention), applied before "
+                   "centring; e.g. 0 90 0 lays a file's x axis along z.")
 @click.option("--category", type=click.Choice(["daily", "taxonomy_primitive"]), default="daily",
               show_default=True)
 @click.option("--material", default="unspecified", show_default=True)
@@ -96,17 +103,17 @@ def _entry_yaml(name, category, ext_mm, mass_g, material, friction, source, sour
                    "default 0.05 for CoACD, 0.0025 for V-HACD): smaller gives more, tighter "
                    "parts.")
 @click.option("--notes", default="", help="Free text kept in the catalog entry.")
-def objects_add(mesh, name, mass_g, feix, unit_mm, category, material, friction, source,
+def objects_add(mesh, name, mass_g, feix, unit_mm, rpy_deg, category, material, friction, source,
                 source_kind, decomposition, concavity, notes):
     """Add the object in MESH (STL, OBJ, PLY, OFF, GLB...) to objects/ and generate its files.
 
-    The mesh's own axes are the object's axes (objects/README.md: z along the length of a
-    long object, the thickness of a flat one); it is centred on its bounding box. Then plan
-    it: `dexgrasp plan adapt NAME --type N`, and check the file written.
+    The mesh's axes, turned by --rpy-deg, are the object's axes (objects/README.md: z along
+    the length of a long object, the thickness of a flat one); it is centred on its bounding
+    box. Then plan it: `dexgrasp plan adapt NAME --type N`, and check the file written.
     """
     from dexgrasp.errors import InputError
     from dexgrasp.objects import catalog_path, load_catalog, objects_dir
-    from dexgrasp.objects.catalog import DECOMPOSITIONS, load_mesh_file
+    from dexgrasp.objects.catalog import DECOMPOSITIONS, load_mesh_file, rpy_matrix
     from dexgrasp.objects.generate import generate_all
 
     src = Path(mesh)
@@ -120,14 +127,15 @@ def objects_add(mesh, name, mass_g, feix, unit_mm, category, material, friction,
     if name in catalog or folder.exists():
         raise click.UsageError(f"--name: object '{name}' already exists in {cat_path}")
     m = load_mesh_file(src)                        # SpecError naming the file: exit 2
-    ext_mm = [float(v) * unit_mm for v in m.extents]
+    R = rpy_matrix(np.radians(rpy_deg))
+    ext_mm = [float(v) * unit_mm for v in np.ptp(np.asarray(m.vertices) @ R.T, axis=0)]
     if min(ext_mm) <= 0:
         raise InputError(f"{src}: the mesh is flat ({' x '.join(f'{v:g}' for v in ext_mm)} "
                          f"mm); a grasp object needs a volume")
     fname = "source" + "".join(src.suffixes[-1:]).lower()
     entry = _entry_yaml(name, category, ext_mm, mass_g, material, friction,
                         source or f"user mesh {src.name}", source_kind, list(dict.fromkeys(feix)),
-                        fname, unit_mm, decomposition,
+                        fname, unit_mm, rpy_deg, decomposition,
                         DECOMPOSITIONS[decomposition] if concavity is None else concavity, notes)
     old = cat_path.read_text()
     folder.mkdir(parents=True)

@@ -124,6 +124,32 @@ def test_a_convex_mesh_is_its_own_single_part(tmp_path, monkeypatch):
     assert np.allclose(parts[0].extents, [0.04, 0.03, 0.02])
 
 
+def test_rpy_turns_the_file_axes_into_the_object_axes(tube_dir):
+    """Rolled 90 deg about x, the tube's bore (the file's z) lies along the object's -y; the
+    box the catalog states must be the turned one."""
+    cat = tube_dir / "catalog.yaml"
+    text = cat.read_text().replace("unit_mm: 1", "unit_mm: 1, rpy_deg: [90, 0, 0], "
+                                   "decomposition: vhacd")
+    cat.write_text(text)
+    with pytest.raises(SpecError, match=r"50\.0 x 30\.0 x 50\.0 mm .* rpy_deg \[90\.0, 0\.0, "
+                       r"0\.0\]") as err:
+        load_catalog()                                      # the file's own box, unturned
+    assert err.value.field == "objects[0].dimensions"
+    cat.write_text(text.replace("width_mm: 50.00, height_mm: 30.00",
+                                "width_mm: 30.00, height_mm: 50.00"))
+    spec = load_catalog()["tube_scan"]
+    assert spec.mesh_rpy_rad == pytest.approx((np.pi / 2, 0.0, 0.0))
+    parts = build_mesh_parts(spec)
+    lo = np.min([q.bounds[0] for q in parts], axis=0)
+    hi = np.max([q.bounds[1] for q in parts], axis=0)
+    assert np.allclose(hi - lo, [2 * R_OUT, HEIGHT, 2 * R_OUT], atol=2e-3)
+    bore_y = np.array([[0.0, y, 0.0] for y in np.linspace(-0.4, 0.4, 9) * HEIGHT])
+    a = np.radians([17.0, 107.0, 197.0, 287.0])             # the wall, off the parts' seams
+    wall = np.column_stack([0.02 * np.cos(a), np.full(4, 1e-3), 0.02 * np.sin(a)])
+    assert not np.any([q.contains(bore_y) for q in parts])    # open along y
+    assert np.all(np.any([q.contains(wall) for q in parts], axis=0))    # walled in x and z
+
+
 @pytest.mark.parametrize("edit, field, message", [
     (lambda t: t.replace("height_mm: 30.00", "height_mm: 36.00"), "objects[0].dimensions",
      r"the mesh measures 50\.0 x 50\.0 x 30\.0 mm"),
@@ -136,6 +162,8 @@ def test_a_convex_mesh_is_its_own_single_part(tmp_path, monkeypatch):
      "50000"),
     (lambda t: t.replace("unit_mm: 1", "unit_mm: 1, decomposition: manifold"),
      "objects[0].mesh.decomposition", "unknown decomposition 'manifold'"),
+    (lambda t: t.replace("unit_mm: 1", "unit_mm: 1, rpy_deg: [90, 0]"), "objects[0].mesh.rpy_deg",
+     "must be \\[roll, pitch, yaw\\]"),
     (lambda t: t.replace("shape: mesh", "shape: box"), "objects[0].mesh",
      "only a 'shape: mesh' object"),
     (lambda t: t.replace('    mesh: {file: "source.stl", unit_mm: 1}\n', ""), "objects[0].mesh",
@@ -171,9 +199,14 @@ def test_cli_objects_add_generates_the_object_and_rolls_back_on_error(tmp_path, 
     assert spec.feix == (31, 33) and spec.mass_kg == pytest.approx(0.05)
     assert (tmp_path / "objs" / "my_tube" / "my_tube.urdf").is_file()
     assert check_generated() == []
+    assert main(["objects", "add", str(src), "--name", "my_tube_lying", "--mass-g", "50",
+                 "--feix", "31", "--rpy-deg", "90", "0", "0", "--decomposition", "vhacd"]) == 0
+    assert "50.0 x 30.0 x 50.0 mm" in capsys.readouterr().out
+    assert load_catalog()["my_tube_lying"].mesh_decomposition == "vhacd"
     assert main(["objects", "list", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
-    assert [r["name"] for r in rows] == ["my_tube"]
+    assert [r["name"] for r in rows] == ["my_tube", "my_tube_lying"]
+    assert rows[1]["extents_m"] == pytest.approx([0.05, 0.03, 0.05], abs=1e-4)
     before = (tmp_path / "objs" / "catalog.yaml").read_text()
     # the same name again, a missing file, a file that is no mesh: exit 2, one line, no change
     bad = tmp_path / "bad.stl"
@@ -188,7 +221,8 @@ def test_cli_objects_add_generates_the_object_and_rolls_back_on_error(tmp_path, 
             assert "Traceback" not in err
             assert len([ln for ln in err.splitlines() if ln.lower().startswith("error:")]) == 1
     assert (tmp_path / "objs" / "catalog.yaml").read_text() == before
-    assert sorted(q.name for q in (tmp_path / "objs").iterdir()) == ["catalog.yaml", "my_tube"]
+    assert sorted(q.name for q in (tmp_path / "objs").iterdir()) == ["catalog.yaml", "my_tube",
+                                                                     "my_tube_lying"]
 
 
 def test_a_catalog_object_reimported_from_its_mesh_plans_and_checks_the_same(

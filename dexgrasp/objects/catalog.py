@@ -23,12 +23,14 @@ from functools import lru_cache
 from pathlib import Path
 from types import MappingProxyType
 
+import numpy as np
+
 from dexgrasp.errors import SpecError, UnknownNameError
 from dexgrasp.yamlio import Located, load_yaml
 
 __all__ = ["CATEGORIES", "SOURCE_KINDS", "FEIX_GRASPS", "SHAPES", "ShapeDef", "ObjectSpec",
            "objects_dir", "catalog_path", "load_catalog", "list_objects", "object_urdf",
-           "load_mesh_file", "DECOMPOSITIONS"]
+           "load_mesh_file", "rpy_matrix", "DECOMPOSITIONS"]
 
 CATEGORIES = ("taxonomy_primitive", "daily")
 #: how trustworthy ``source`` is: a published standard, a manufacturer datasheet, published
@@ -50,7 +52,7 @@ FEIX_GRASPS = {
 _KEYS = {"name", "category", "shape", "dimensions", "mass_g", "material", "friction", "source",
          "source_kind", "feix", "notes", "density_g_cm3", "fill_fraction", "mesh"}
 #: the ``mesh:`` mapping of a ``shape: mesh`` object
-_MESH_KEYS = {"file", "unit_mm", "decomposition", "concavity"}
+_MESH_KEYS = {"file", "unit_mm", "rpy_deg", "decomposition", "concavity"}
 #: a mesh's bounding box may differ from the stated dimensions by this much [m] or fraction
 MESH_DIM_TOL_M, MESH_DIM_TOL_FRAC = 1.0e-3, 0.02
 #: convex decompositions of a non-convex mesh and their default concavity thresholds:
@@ -253,9 +255,12 @@ class ObjectSpec:
     density_kg_m3: float | None = None
     fill_fraction: float | None = None
     #: ``shape: mesh`` only: the source mesh file (absolute path), its length unit [m], the
-    #: convex decomposition (:data:`DECOMPOSITIONS`) and its concavity threshold
+    #: rotation from the file's axes to the object's (roll-pitch-yaw about the fixed x, y, z
+    #: axes, ``R = Rz(yaw) Ry(pitch) Rx(roll)``, [rad]), the convex decomposition
+    #: (:data:`DECOMPOSITIONS`) and its concavity threshold
     mesh_path: str | None = None
     mesh_unit_m: float | None = None
+    mesh_rpy_rad: tuple[float, float, float] | None = None
     mesh_decomposition: str | None = None
     mesh_concavity: float | None = None
 
@@ -393,6 +398,13 @@ def _parse_mesh(doc: Located, p: tuple, e: dict, name: str, dims: dict) -> dict:
     if not isinstance(f, str) or not f or Path(f).name != f:
         raise doc.error(p + ("mesh", "file"), f"must be a file name in objects/{name}/, got {f!r}")
     unit = _num(doc, p + ("mesh", "unit_mm"), m.get("unit_mm", 1.0)) * 1e-3
+    rpy = m.get("rpy_deg", [0.0, 0.0, 0.0])
+    if not isinstance(rpy, list) or len(rpy) != 3 or any(
+            isinstance(a, bool) or not isinstance(a, (int, float)) or not math.isfinite(a)
+            for a in rpy):
+        raise doc.error(p + ("mesh", "rpy_deg"), f"must be [roll, pitch, yaw] in degrees, got "
+                        f"{rpy!r}")
+    rpy = tuple(math.radians(a) for a in rpy)
     method = m.get("decomposition", "coacd")
     if method not in DECOMPOSITIONS:
         raise doc.error(p + ("mesh", "decomposition"), f"unknown decomposition {method!r}; "
@@ -404,18 +416,31 @@ def _parse_mesh(doc: Located, p: tuple, e: dict, name: str, dims: dict) -> dict:
     if not path.is_file():
         raise doc.error(p + ("mesh", "file"), f"no file {path}")
     try:
-        ext = load_mesh_file(path).extents * unit
+        mesh = load_mesh_file(path)
     except SpecError as exc:
         raise doc.error(p + ("mesh", "file"), f"{path}: {exc.message}") from None
+    ext = np.ptp(np.asarray(mesh.vertices) @ rpy_matrix(rpy).T, axis=0) * unit
     want = [dims["length"], dims["width"], dims["height"]]
     if any(abs(a - b) > max(MESH_DIM_TOL_M, MESH_DIM_TOL_FRAC * b) for a, b in zip(ext, want,
                                                                                 strict=True)):
         got = " x ".join(f"{v * 1e3:.1f}" for v in ext)
         raise doc.error(p + ("dimensions",), f"the mesh measures {got} mm (x y z) at unit_mm "
-                        f"{unit * 1e3:g}; length_mm, width_mm, height_mm must match it within "
-                        f"1 mm or 2 %")
-    return {"mesh_path": str(path), "mesh_unit_m": unit, "mesh_decomposition": method,
-            "mesh_concavity": conc}
+                        f"{unit * 1e3:g} and rpy_deg "
+                        f"{[round(math.degrees(a), 3) for a in rpy]}; length_mm, width_mm, "
+                        f"height_mm must match it within 1 mm or 2 %")
+    return {"mesh_path": str(path), "mesh_unit_m": unit, "mesh_rpy_rad": rpy,
+            "mesh_decomposition": method, "mesh_concavity": conc}
+
+
+def rpy_matrix(rpy) -> np.ndarray:
+    """``Rz(yaw) Ry(pitch) Rx(roll)`` of ``rpy = (roll, pitch, yaw)`` [rad] (URDF's
+    convention: about the fixed x, then y, then z axes)."""
+    r, p_, y = rpy
+    cr, sr, cp, sp, cy, sy = (math.cos(r), math.sin(r), math.cos(p_), math.sin(p_),
+                              math.cos(y), math.sin(y))
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
 
 
 @lru_cache(maxsize=8)

@@ -41,6 +41,7 @@ from dexgrasp.objects.catalog import (
     load_catalog,
     load_mesh_file,
     objects_dir,
+    rpy_matrix,
 )
 
 __all__ = ["build_mesh_parts", "mesh_source", "generate_object", "generate_all",
@@ -284,8 +285,13 @@ assert set(_BUILDERS) == set(SHAPES), "every catalog shape needs a builder"
 
 
 def mesh_source(spec: ObjectSpec) -> trimesh.Trimesh:
-    """A ``shape: mesh`` object's source mesh in metres, centred on its bounding box."""
+    """A ``shape: mesh`` object's source mesh in the object's axes (turned by ``rpy_deg``),
+    in metres, centred on its bounding box."""
     m = load_mesh_file(spec.mesh_path)
+    if any(spec.mesh_rpy_rad or ()):
+        T = np.eye(4)
+        T[:3, :3] = rpy_matrix(spec.mesh_rpy_rad)
+        m.apply_transform(T)
     m.apply_scale(spec.mesh_unit_m)
     m.apply_translation(-(m.bounds[0] + m.bounds[1]) / 2)
     return m
@@ -479,7 +485,9 @@ def _readme(spec: ObjectSpec, meta: dict) -> str:
             f"- Source ({spec.source_kind}): {spec.source}\n- Feix grasp types: {feix}\n"
             + (f"- Notes: {spec.notes}\n" if spec.notes else "") + printed +
             (f"- Mesh source: `{Path(spec.mesh_path).name}` (1 file unit = "
-             f"{spec.mesh_unit_m * 1e3:g} mm); convex parts by {spec.mesh_decomposition}, "
+             f"{spec.mesh_unit_m * 1e3:g} mm; turned by rpy "
+             f"{[round(float(np.degrees(a)), 3) + 0.0 for a in spec.mesh_rpy_rad]} deg); "
+             f"convex parts by {spec.mesh_decomposition}, "
              f"concavity threshold {spec.mesh_concavity:g}\n"
              if spec.mesh_path else "") +
             f"\nMesh: bounding box {ext} mm, volume {meta['volume_cm3']:g} cm^3, "
