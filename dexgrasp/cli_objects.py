@@ -114,7 +114,7 @@ def objects_add(mesh, name, mass_g, feix, unit_mm, rpy_deg, category, material, 
     from dexgrasp.errors import InputError
     from dexgrasp.objects import catalog_path, load_catalog, objects_dir
     from dexgrasp.objects.catalog import DECOMPOSITIONS, load_mesh_file, rpy_matrix
-    from dexgrasp.objects.generate import generate_all
+    from dexgrasp.objects.generate import generate_all, refresh_table
 
     src = Path(mesh)
     if not src.is_file():
@@ -138,6 +138,8 @@ def objects_add(mesh, name, mass_g, feix, unit_mm, rpy_deg, category, material, 
                         fname, unit_mm, rpy_deg, decomposition,
                         DECOMPOSITIONS[decomposition] if concavity is None else concavity, notes)
     old = cat_path.read_text()
+    readme = objects_dir() / "README.md"
+    old_readme = readme.read_text() if readme.is_file() else None
     folder.mkdir(parents=True)
     try:
         shutil.copyfile(src, folder / fname)
@@ -145,8 +147,11 @@ def objects_add(mesh, name, mass_g, feix, unit_mm, rpy_deg, category, material, 
         cat_path.write_text(head.rstrip("\n") + "\n\n" + entry)
         spec = load_catalog()[name]
         generate_all(names=[name])
+        refresh_table()                            # the README's object table, if any
     except BaseException:
         cat_path.write_text(old)
+        if old_readme is not None:
+            readme.write_text(old_readme)
         shutil.rmtree(folder, ignore_errors=True)
         raise
     meta = json.loads((folder / "meta.json").read_text())

@@ -239,6 +239,8 @@ def test_a_catalog_object_reimported_from_its_mesh_plans_and_checks_the_same(
                  "--mass-g", f"{can.mass_kg * 1e3:g}", "--feix", "1", "--unit-mm", "1000",
                  "--friction", f"{can.friction:g}", "--material", can.material]) == 0
     assert "1 convex collision part(s)" in capsys.readouterr().out
+    assert "| [user_can](user_can/) | daily | mesh | 66 x 66 x 115 |" in \
+        (objs / "README.md").read_text()                  # the object table, refreshed
     rows = {}
     for name in ("soda_can", "user_can"):
         assert main(["plan", "adapt", name, "--type", "1", "--no-tune",

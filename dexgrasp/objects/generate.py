@@ -45,7 +45,7 @@ from dexgrasp.objects.catalog import (
 )
 
 __all__ = ["build_mesh_parts", "mesh_source", "generate_object", "generate_all",
-           "check_generated", "main"]
+           "refresh_table", "check_generated", "main"]
 
 TABLE_BEGIN, TABLE_END = "<!-- BEGIN OBJECT TABLE -->", "<!-- END OBJECT TABLE -->"
 _RGBA = [("pla", "0.20 0.45 0.85 1"), ("felt", "0.80 0.90 0.20 1"), ("rubber", "0.15 0.15 0.15 1"),
@@ -551,10 +551,19 @@ def generate_all(out_dir: Path | None = None, names=None) -> list[Path]:
         if n not in catalog:
             raise UnknownNameError("object", n, list(catalog))
     folders = [generate_object(catalog[n], out) for n in (names or catalog)]
-    readme = out / "README.md"
-    if not names and readme.is_file() and TABLE_BEGIN in readme.read_text():
-        readme.write_text(_with_table(readme.read_text(), catalog))
+    if not names:
+        refresh_table(out)
     return folders
+
+
+def refresh_table(out_dir: Path | None = None) -> None:
+    """Rewrite the object table of ``out_dir/README.md`` (default the objects folder) from the
+    catalog, if the README has the table markers."""
+    readme = (Path(out_dir) if out_dir is not None else objects_dir()) / "README.md"
+    if readme.is_file() and TABLE_BEGIN in (text := readme.read_text()):
+        new = _with_table(text, load_catalog())
+        if new != text:
+            readme.write_text(new)
 
 
 _NUM = re.compile(r"[-+]?\d*\.?\d+(?:[eE][-+]?\d+)?")
