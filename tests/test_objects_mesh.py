@@ -24,7 +24,7 @@ ENTRY = """objects:
     category: daily
     shape: mesh
     dimensions: {{length_mm: {x:.2f}, width_mm: {y:.2f}, height_mm: {z:.2f}}}
-    mesh: {{file: "source.stl", unit_mm: 1{extra}}}
+    mesh: {{file: "source.stl", unit_mm: 1}}
     mass_g: 50
     material: "PLA"
     friction: 0.5
@@ -53,7 +53,7 @@ def tube_dir(tmp_path, monkeypatch):
     (tmp_path / "tube_scan").mkdir()
     m = _tube_stl(tmp_path / "tube_scan" / "source.stl")
     x, y, z = m.extents
-    (tmp_path / "catalog.yaml").write_text(ENTRY.format(x=x, y=y, z=z, extra=""))
+    (tmp_path / "catalog.yaml").write_text(ENTRY.format(x=x, y=y, z=z))
     return tmp_path
 
 
@@ -118,14 +118,14 @@ def test_a_convex_mesh_is_its_own_single_part(tmp_path, monkeypatch):
     (tmp_path / "tube_scan").mkdir()
     box = trimesh.creation.box([40.0, 30.0, 20.0])
     box.export(tmp_path / "tube_scan" / "source.stl")
-    (tmp_path / "catalog.yaml").write_text(ENTRY.format(x=40, y=30, z=20, extra=""))
+    (tmp_path / "catalog.yaml").write_text(ENTRY.format(x=40, y=30, z=20))
     parts = build_mesh_parts(load_catalog()["tube_scan"])
     assert len(parts) == 1
     assert np.allclose(parts[0].extents, [0.04, 0.03, 0.02])
 
 
 def test_rpy_turns_the_file_axes_into_the_object_axes(tube_dir):
-    """Rolled 90 deg about x, the tube's bore (the file's z) lies along the object's -y; the
+    """Rolled 90 deg about x, the tube's bore (the file's z) lies along the object's y; the
     box the catalog states must be the turned one."""
     cat = tube_dir / "catalog.yaml"
     text = cat.read_text().replace("unit_mm: 1", "unit_mm: 1, rpy_deg: [90, 0, 0], "
