@@ -113,7 +113,7 @@ def objects_add(mesh, name, mass_g, feix, unit_mm, rpy_deg, category, material, 
     """
     from dexgrasp.errors import InputError
     from dexgrasp.objects import catalog_path, load_catalog, objects_dir
-    from dexgrasp.objects.catalog import DECOMPOSITIONS, load_mesh_file, rpy_matrix
+    from dexgrasp.objects.catalog import DECOMPOSITIONS, load_mesh_file, mesh_extents_m
     from dexgrasp.objects.generate import generate_all, refresh_table
 
     src = Path(mesh)
@@ -127,8 +127,7 @@ def objects_add(mesh, name, mass_g, feix, unit_mm, rpy_deg, category, material, 
     if name in catalog or folder.exists():
         raise click.UsageError(f"--name: object '{name}' already exists in {cat_path}")
     m = load_mesh_file(src)                        # SpecError naming the file: exit 2
-    R = rpy_matrix(np.radians(rpy_deg))
-    ext_mm = [float(v) * unit_mm for v in np.ptp(np.asarray(m.vertices) @ R.T, axis=0)]
+    ext_mm = [float(v) * 1e3 for v in mesh_extents_m(m, unit_mm * 1e-3, np.radians(rpy_deg))]
     if min(ext_mm) <= 0:
         raise InputError(f"{src}: the mesh is flat ({' x '.join(f'{v:g}' for v in ext_mm)} "
                          f"mm); a grasp object needs a volume")

@@ -30,7 +30,7 @@ from dexgrasp.yamlio import Located, load_yaml
 
 __all__ = ["CATEGORIES", "SOURCE_KINDS", "FEIX_GRASPS", "SHAPES", "ShapeDef", "ObjectSpec",
            "objects_dir", "catalog_path", "load_catalog", "list_objects", "object_urdf",
-           "load_mesh_file", "rpy_matrix", "DECOMPOSITIONS"]
+           "load_mesh_file", "mesh_extents_m", "DECOMPOSITIONS"]
 
 CATEGORIES = ("taxonomy_primitive", "daily")
 #: how trustworthy ``source`` is: a published standard, a manufacturer datasheet, published
@@ -419,7 +419,7 @@ def _parse_mesh(doc: Located, p: tuple, e: dict, name: str, dims: dict) -> dict:
         mesh = load_mesh_file(path)
     except SpecError as exc:
         raise doc.error(p + ("mesh", "file"), f"{path}: {exc.message}") from None
-    ext = np.ptp(np.asarray(mesh.vertices) @ rpy_matrix(rpy).T, axis=0) * unit
+    ext = mesh_extents_m(mesh, unit, rpy)
     want = [dims["length"], dims["width"], dims["height"]]
     if any(abs(a - b) > max(MESH_DIM_TOL_M, MESH_DIM_TOL_FRAC * b) for a, b in zip(ext, want,
                                                                                 strict=True)):
@@ -432,15 +432,13 @@ def _parse_mesh(doc: Located, p: tuple, e: dict, name: str, dims: dict) -> dict:
             "mesh_decomposition": method, "mesh_concavity": conc}
 
 
-def rpy_matrix(rpy) -> np.ndarray:
-    """``Rz(yaw) Ry(pitch) Rx(roll)`` of ``rpy = (roll, pitch, yaw)`` [rad] (URDF's
-    convention: about the fixed x, then y, then z axes)."""
-    r, p_, y = rpy
-    cr, sr, cp, sp, cy, sy = (math.cos(r), math.sin(r), math.cos(p_), math.sin(p_),
-                              math.cos(y), math.sin(y))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
+
+def mesh_extents_m(mesh, unit_m: float, rpy_rad=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """Bounding-box size ``(x, y, z)`` [m] of a mesh in file units once turned by ``rpy_rad``
+    (URDF roll-pitch-yaw) and scaled by ``unit_m``: what a ``shape: mesh`` entry's
+    ``dimensions`` must state."""
+    from dexgrasp.kinematics.chain import rpy_to_matrix
+    return np.ptp(np.asarray(mesh.vertices) @ rpy_to_matrix(rpy_rad).T, axis=0) * unit_m
 
 
 @lru_cache(maxsize=8)

@@ -41,7 +41,6 @@ from dexgrasp.objects.catalog import (
     load_catalog,
     load_mesh_file,
     objects_dir,
-    rpy_matrix,
 )
 
 __all__ = ["build_mesh_parts", "mesh_source", "generate_object", "generate_all",
@@ -287,11 +286,10 @@ assert set(_BUILDERS) == set(SHAPES), "every catalog shape needs a builder"
 def mesh_source(spec: ObjectSpec) -> trimesh.Trimesh:
     """A ``shape: mesh`` object's source mesh in the object's axes (turned by ``rpy_deg``),
     in metres, centred on its bounding box."""
+    from dexgrasp.kinematics.chain import transform
     m = load_mesh_file(spec.mesh_path)
     if any(spec.mesh_rpy_rad or ()):
-        T = np.eye(4)
-        T[:3, :3] = rpy_matrix(spec.mesh_rpy_rad)
-        m.apply_transform(T)
+        m.apply_transform(transform(rpy=spec.mesh_rpy_rad))
     m.apply_scale(spec.mesh_unit_m)
     m.apply_translation(-(m.bounds[0] + m.bounds[1]) / 2)
     return m
@@ -348,11 +346,11 @@ def _decompose(obj_text: str, method: str, concavity: float) -> tuple[np.ndarray
         return tuple(_obj_groups(out.read_text())) if out.is_file() else ()
 
 
-def _mesh_parts(spec: ObjectSpec) -> list[trimesh.Trimesh]:
-    """The convex parts of a mesh object: the mesh itself when it is a closed convex
-    surface, else the hulls of the parts of its decomposition (CoACD, or PyBullet's V-HACD in
-    voxel mode at resolution 1e5), at the catalog's concavity threshold."""
-    m = mesh_source(spec)
+def _mesh_parts(spec: ObjectSpec, m: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+    """The convex parts of a mesh object whose :func:`mesh_source` is ``m``: the mesh itself
+    when it is a closed convex surface, else the hulls of the parts of its decomposition
+    (CoACD, or PyBullet's V-HACD in voxel mode at resolution 1e5), at the catalog's concavity
+    threshold."""
     if m.is_watertight and m.is_convex:
         return [m]
     groups = _decompose(_obj_text([m], "source"), spec.mesh_decomposition,
@@ -373,7 +371,7 @@ def _mesh_parts(spec: ObjectSpec) -> list[trimesh.Trimesh]:
 def build_mesh_parts(spec: ObjectSpec) -> list[trimesh.Trimesh]:
     """The object's convex parts [m], translated so the bounding-box centre is the origin."""
     if spec.shape == "mesh":       # already centred on the source's box
-        return _mesh_parts(spec)
+        return _mesh_parts(spec, mesh_source(spec))
     parts = _BUILDERS[spec.shape](dict(spec.dims))
     lo = np.min([p.bounds[0] for p in parts], axis=0)
     hi = np.max([p.bounds[1] for p in parts], axis=0)
@@ -499,12 +497,13 @@ def _readme(spec: ObjectSpec, meta: dict) -> str:
 
 def generate_object(spec: ObjectSpec, out_dir: Path) -> Path:
     """Write one object's folder ``out_dir/<name>/``; returns the folder."""
-    parts = build_mesh_parts(spec)
     if spec.shape == "mesh":
         visual = mesh_source(spec)
+        parts = _mesh_parts(spec, visual)
         closed = visual.is_watertight and visual.is_volume    # else the parts give the mass
         vol, com, inertia = _mass_properties([visual] if closed else parts, spec.mass_kg)
     else:
+        parts = build_mesh_parts(spec)
         visual = trimesh.util.concatenate(parts)
         vol, com, inertia = _mass_properties(parts, spec.mass_kg)
     folder = Path(out_dir) / spec.name
