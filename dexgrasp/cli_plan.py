@@ -92,8 +92,15 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, rob
 
 @plan_group.command("adapt")
 @click.argument("obj", metavar="OBJECT")
-@click.option("--type", "feix_type", required=True,
-              help="Feix grasp type: id 1..33 or name (its posture in --library is the template).")
+@click.option("--type", "feix_type", default=None,
+              help="Feix grasp type: id 1..33 or name (its posture in --library is the "
+                   "template). Required unless --from.")
+@click.option("--from", "from_file", type=click.Path(dir_okay=False, exists=True),
+              default=None,
+              help="Start from this posture file instead: a grasp that holds another object "
+                   "(e.g. grasp_library/daily_opposed_thumb/09_palmar_pinch__credit_card.yaml"
+                   "), its palm pose and keyframes adapted to OBJECT. The file's grasp type "
+                   "is kept (--type, if given, must name it); --as-type still applies.")
 @click.option("--library", type=click.Path(file_okay=False), default=None,
               help="Template folder (default grasp_library/feix).")
 @click.option("--out-dir", type=click.Path(file_okay=False), default="grasp_library/daily",
@@ -112,18 +119,30 @@ def plan_tune(files, protocol, budget, seed, workers, write, log_path, spec, rob
                    "that close and what the validation judges; the --type posture gives "
                    "only the starting shape. For a type whose own posture fails on its "
                    "object, started from a related type that holds a similar object.")
-def plan_adapt(obj, feix_type, library, out_dir, tune, budget, seed, spec, pad, as_type):
-    """Adapt a grasp type's library posture to OBJECT (kinematic fit, then tuning). The
-    template's palm pose is moved to the object's size and each contact digit closes along
-    the template's path until it touches; a pad-opposition type is then re-planned by the
-    pad planner (see --pad). See dexgrasp.grasping.adapt."""
+def plan_adapt(obj, feix_type, from_file, library, out_dir, tune, budget, seed, spec, pad,
+               as_type):
+    """Adapt a grasp type's library posture (or, with --from, any posture file) to OBJECT
+    (kinematic fit, then tuning). The template's palm pose is moved to the object's size and
+    each contact digit closes along the template's path until it touches; a pad-opposition
+    type is then re-planned by the pad planner (see --pad). See dexgrasp.grasping.adapt."""
     from dexgrasp.grasping.adapt import write_adapted
+    from dexgrasp.library.feix import feix_grasp
     from dexgrasp.library.posture import find_posture, load_posture
     from dexgrasp.objects.catalog import load_catalog
     if obj not in load_catalog():
         from dexgrasp.errors import UnknownNameError
         raise UnknownNameError("object", obj, list(load_catalog()))
-    tpl = find_posture(feix_type, library)        # id, name or stem: feix_grasp parses it
+    if from_file is None and feix_type is None:
+        raise click.UsageError("give the grasp type (--type) or a posture file (--from)")
+    if from_file is not None:
+        tpl = load_posture(from_file)             # a file error: file:line: field: message
+        if feix_type is not None and feix_grasp(feix_type).id != tpl.feix.id:
+            raise click.BadParameter(
+                f"{from_file} is Feix #{tpl.feix.id} {tpl.feix.name}, not "
+                f"#{feix_grasp(feix_type).id} {feix_grasp(feix_type).name}",
+                param_hint="'--type'")
+    else:
+        tpl = find_posture(feix_type, library)    # id, name or stem: feix_grasp parses it
     typed = None
     if as_type is not None:
         target = find_posture(as_type, library)
@@ -178,9 +197,17 @@ def _contact_rule(posture) -> set:
                    "first with --tune).")
 @click.option("--protocol", default="dexgrasp", show_default=True,
               type=_PROTOCOLS, help="Validation protocol of --search.")
+@click.option("--transfer-from", "transfer_run", type=click.Path(file_okay=False, exists=True),
+              default=None,
+              help="With --search: an experiment run of posture files (e.g. a daily_objects "
+                   "run). Where the library's own postures fail, also adapt the grasps that "
+                   "held other objects there by one of the object's listed types, the "
+                   "nearest in size first (kinematically; no pad re-plan).")
+@click.option("--transfer-max", default=2, show_default=True, type=click.IntRange(1, 20),
+              help="With --transfer-from: grasps tried per listed type.")
 @click.option("--json", "as_json", is_flag=True, help="With --search: machine-readable output.")
 def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, log_path, spec,
-               pad, search, protocol, as_json):
+               pad, search, protocol, transfer_run, transfer_max, as_json):
     """Build the daily-object library: every daily object of objects/catalog.yaml with the
     first Feix type its entry lists (or, with --prefer-passing, the first that passed),
     adapted from the grasp library and tuned. With --search the types are tried in the
@@ -198,9 +225,14 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
         ids = {int(r["trial_id"][:2]) for r in read_trials(Path(feix_run) / "trials.jsonl")
                if r.get("passed") and r["trial_id"][:2].isdigit()}
         click.echo(f"types that passed in {feix_run}: {sorted(ids)}", err=True)
+    if transfer_run and not search:
+        raise click.UsageError("--transfer-from needs --search")
+    if transfer_run and not (Path(transfer_run) / "trials.jsonl").is_file():
+        raise click.BadParameter(f"{transfer_run} holds no trials.jsonl (not a run directory)",
+                                 param_hint="'--transfer-from'")
     if search:
         _daily_search(out_dir, library, only, tune, budget, seed, workers, ids, spec, pad,
-                      protocol, as_json)
+                      protocol, as_json, transfer_run, transfer_max)
         return
     pairs = [(o, i) for o, i in daily_assignments(ids) if not only or o in only]
     paths = []
@@ -224,39 +256,48 @@ def plan_daily(out_dir, library, only, tune, budget, seed, workers, feix_run, lo
 
 
 def _daily_search(out_dir, library, only, tune, budget, seed, workers, ids, spec, pad,
-                  protocol, as_json):
+                  protocol, as_json, transfer_run=None, transfer_max=2):
     """``plan daily --search``: :func:`dexgrasp.grasping.adapt.search_daily_types` per
     object, ``workers`` objects at a time."""
     from dexgrasp.errors import UnknownNameError
-    from dexgrasp.grasping.adapt import daily_type_order, search_daily_types
+    from dexgrasp.grasping.adapt import (
+        daily_type_order,
+        search_daily_types,
+        transfer_templates,
+        tried_label,
+    )
     order = daily_type_order(ids)
     for o in only:
         if o not in order:
             raise UnknownNameError("daily object", o, list(order))
-    jobs = [(o, types) for o, types in order.items() if not only or o in only]
+    from dexgrasp.objects.catalog import load_catalog
+    cat = load_catalog()
+    jobs = [(o, types, transfer_templates(o, cat[o].feix, transfer_run, transfer_max)
+             if transfer_run else []) for o, types in order.items() if not only or o in only]
     kw = {"library": library, "spec": spec, "protocol": protocol, "seed": seed, "pad": pad,
           "tune": tune, "budget": budget}
 
     def line(r) -> str:
-        tried = ", ".join(f"#{t['feix_id']} {'PASS' if t['passed'] else 'FAIL'}"
+        tried = ", ".join(f"{tried_label(t)} {'PASS' if t['passed'] else 'FAIL'}"
                           + (f" (drift {t['drift_mm']:.1f} mm)"
                              if t["drift_mm"] is not None else "") for t in r["tried"])
         return f"{'PASS' if r['passed'] else 'FAIL'}  {r['object']}: {tried}; kept {r['kept']}"
 
     if workers <= 1 or len(jobs) <= 1:
         rows = []
-        for o, t in jobs:
-            rows.append(search_daily_types(o, t, out_dir, **kw))
+        for o, t, tr in jobs:
+            rows.append(search_daily_types(o, t, out_dir, transfer=tr, **kw))
             click.echo(line(rows[-1]), err=True)      # progress; each file is written already
     else:
         from concurrent.futures import ProcessPoolExecutor, as_completed
         with ProcessPoolExecutor(max_workers=workers) as ex:
-            futs = {ex.submit(search_daily_types, o, t, out_dir, **kw): o for o, t in jobs}
+            futs = {ex.submit(search_daily_types, o, t, out_dir, transfer=tr, **kw): o
+                    for o, t, tr in jobs}
             done = {}
             for f in as_completed(futs):
                 done[futs[f]] = f.result()
                 click.echo(line(done[futs[f]]), err=True)
-            rows = [done[o] for o, _ in jobs]
+            rows = [done[o] for o, _, _ in jobs]
     if as_json:
         click.echo(json.dumps(rows, indent=2))
     else:

@@ -285,6 +285,38 @@ def test_cli_adapt_writes_a_valid_file_and_rejects_unknown_objects(tmp_path, cap
     assert "soda_can" in capsys.readouterr().err
 
 
+def test_cli_adapt_from_an_objects_posture_keeps_its_type_and_orientation(tmp_path, capsys):
+    """``plan adapt OBJECT --from FILE``: any posture file is a template, here the soda can's
+    #1 (a daily file, NN_name__soda_can.yaml). The result is named by its grasp type, not by
+    the template's stem; the palm keeps the template's orientation in the object frame (step
+    1), and adapting a file to its own object leaves the palm where it was (the gap change is
+    h(-n) - h(-n) = 0). Usage errors exit 2: neither --type nor --from, or a --type that is
+    not the file's."""
+    from dexgrasp.cli import main
+    from dexgrasp.library.posture import hand_pose_matrix
+    root = Path(__file__).resolve().parents[1]
+    src = root / "grasp_library" / "daily" / "01_large_diameter__soda_can.yaml"
+    assert main(["plan", "adapt", "spray_can", "--from", str(src), "--out-dir", str(tmp_path),
+                 "--no-tune"]) == 0
+    out = tmp_path / "01_large_diameter__spray_can.yaml"
+    assert validate_file(out) == [] and sorted(p.name for p in tmp_path.iterdir()) == [out.name]
+    assert "# grasp_library/daily/01_large_diameter__soda_can.yaml." in out.read_text()
+    T_src = hand_pose_matrix(yaml.safe_load(src.read_text())["hand_pose"])
+    T_out = hand_pose_matrix(yaml.safe_load(out.read_text())["hand_pose"])
+    assert np.allclose(T_out[:3, :3], T_src[:3, :3], atol=1e-3)
+    assert main(["plan", "adapt", "soda_can", "--from", str(src), "--type", "large diameter",
+                 "--out-dir", str(tmp_path / "same"), "--no-tune"]) == 0
+    same = yaml.safe_load((tmp_path / "same" / "01_large_diameter__soda_can.yaml").read_text())
+    assert np.allclose(hand_pose_matrix(same["hand_pose"])[:3, 3], T_src[:3, 3], atol=1e-4)
+    capsys.readouterr()
+    assert main(["plan", "adapt", "spray_can", "--out-dir", str(tmp_path), "--no-tune"]) == 2
+    assert "--type" in capsys.readouterr().err
+    assert main(["plan", "adapt", "spray_can", "--from", str(src), "--type", "2",
+                 "--out-dir", str(tmp_path), "--no-tune"]) == 2
+    err = capsys.readouterr().err
+    assert "is Feix #1 Large Diameter, not #2 Small Diameter" in err and "Traceback" not in err
+
+
 def test_adapting_for_another_hand_closes_its_digits_onto_the_object(tmp_path):
     """``plan adapt --spec``: the auto-grasp closes each digit until *that* hand's links touch
     (python-fcl, within touch_mm = 0.3 mm), and the file's header names its template."""
@@ -795,6 +827,7 @@ def _stub_search(monkeypatch, passing):
     import dexgrasp.library.posture as posture
 
     def write(template_path, obj, out_dir, **kw):
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
         path = Path(out_dir) / f"{Path(template_path).stem}__{obj}.yaml"
         path.write_text(str(real(template_path).feix.id))
         return path
@@ -857,6 +890,98 @@ def test_cli_daily_search_reports_each_object_and_rejects_unknown_ones(monkeypat
            "14_tripod__marker.yaml" in out and "1/1 objects held" in out
     assert main(["plan", "daily", "--search", "--only", "markr"]) == 2
     assert "unknown daily object 'markr'" in capsys.readouterr().err
+
+
+def _fake_run(tmp_path, rows) -> Path:
+    """A run directory whose trials.jsonl holds ``(file, object, feix_id, passed)`` rows."""
+    import json
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "trials.jsonl").write_text("".join(json.dumps(
+        {"trial_id": Path(f).stem, "passed": ok, "metrics": {"file": str(f), "object": o,
+                                                               "feix_id": i}}) + "\n"
+        for f, o, i, ok in rows))
+    return run
+
+
+def test_transfer_templates_are_other_objects_passes_of_the_listed_types_nearest_first(
+        tmp_path):
+    """``plan daily --search --transfer-from RUN``: the candidates are the run's passing
+    postures of the object's listed types on other objects, per type the nearest in size
+    (sorted bounding-box extents, log ratio) first. The object's own trial, failed trials and
+    other types are left out; a file recorded in another checkout is found by its path from
+    grasp_library/."""
+    from dexgrasp.grasping.adapt import _size_distance, transfer_templates
+    lib = Path(__file__).resolve().parents[1] / "grasp_library" / "daily_opposed_thumb"
+    f = {n: lib / n for n in ("14_tripod__egg.yaml", "14_tripod__golf_ball.yaml",
+                              "14_tripod__ping_pong_ball.yaml", "09_palmar_pinch__die.yaml",
+                              "14_tripod__lipstick.yaml", "11_power_sphere__apple.yaml")}
+    elsewhere = Path("/elsewhere/checkout/grasp_library/daily_opposed_thumb")
+    run = _fake_run(tmp_path, [
+        (f["14_tripod__egg.yaml"], "egg", 14, True),
+        (elsewhere / "14_tripod__golf_ball.yaml", "golf_ball", 14, True),
+        (f["14_tripod__ping_pong_ball.yaml"], "ping_pong_ball", 14, False),   # failed
+        (f["09_palmar_pinch__die.yaml"], "die", 9, True),
+        (f["14_tripod__lipstick.yaml"], "lipstick", 14, True),               # itself
+        (f["11_power_sphere__apple.yaml"], "apple", 11, True),               # not listed
+        (elsewhere / "14_tripod__gone.yaml", "bottle_cap", 14, True),        # no such file
+    ])
+    got = transfer_templates("lipstick", (14, 21), run, top=5)
+    assert [c["object"] for c in got] == sorted(
+        ["egg", "golf_ball"], key=lambda o: _size_distance("lipstick", o))
+    assert all(c["feix_id"] == 14 and c["file"].is_file() for c in got)
+    assert got[[c["object"] for c in got].index("golf_ball")]["file"] == \
+        f["14_tripod__golf_ball.yaml"]
+    assert len(transfer_templates("lipstick", (14,), run, top=1)) == 1
+    assert _size_distance("egg", "egg") == 0.0
+    assert _size_distance("egg", "lipstick") == pytest.approx(_size_distance("lipstick", "egg"))
+
+
+def test_daily_type_search_tries_transfers_after_the_library_kinematically(monkeypatch,
+                                                                           tmp_path, capsys):
+    """The library's templates first (their grasps fail here), then the transfers, each
+    adapted without the pad planner; the first that passes is kept and its notes name
+    the object its template held. On the CLI the line says "#14 from egg PASS"."""
+    from types import SimpleNamespace
+
+    import dexgrasp.grasping.adapt as adapt
+    import dexgrasp.grasping.check as check
+    import dexgrasp.library.posture as posture
+    from dexgrasp.cli import main
+    lib = Path(__file__).resolve().parents[1] / "grasp_library" / "daily_opposed_thumb"
+    calls = []
+
+    def write(template_path, obj, out_dir, **kw):
+        transfer = "__" in Path(template_path).stem
+        calls.append((Path(template_path).name, kw.get("pad")))
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
+        path = Path(out_dir) / f"{Path(template_path).stem.split('__')[0]}__{obj}.yaml"
+        path.write_text("T" if transfer else "L")
+        return path
+    monkeypatch.setattr(adapt, "write_adapted", write)
+    monkeypatch.setattr(adapt, "_note_search", lambda path, tried, protocol: path.write_text(
+        adapt.search_note(tried, protocol)))
+    real = posture.load_posture
+    monkeypatch.setattr(posture, "load_posture", lambda p: SimpleNamespace(
+        kind=Path(p).read_text()) if Path(p).read_text() in "TL" else real(p))
+    monkeypatch.setattr(check, "check_posture", lambda post, proto, kin=None: SimpleNamespace(
+        passed=post.kind == "T", drift_mm=2.9, reasons=[]))
+    run = _fake_run(tmp_path, [(lib / "14_tripod__egg.yaml", "egg", 14, True)])
+    out = tmp_path / "lib"
+    assert main(["plan", "daily", "--search", "--no-tune", "--only", "lipstick",
+                 "--transfer-from", str(run), "--out-dir", str(out)]) == 0
+    assert calls == [("14_tripod.yaml", None), ("21_tripod_variation.yaml", None),
+                     ("14_tripod__egg.yaml", False)]
+    line = capsys.readouterr().out
+    assert "PASS  lipstick: #14 FAIL (drift 2.9 mm), #21 FAIL (drift 2.9 mm), #14 from egg " \
+           "PASS (drift 2.9 mm); kept 14_tripod__lipstick.yaml" in line
+    assert "#14 from egg passed (adapted from the posture that holds egg, kinematically)" in \
+        (out / "14_tripod__lipstick.yaml").read_text()
+    assert main(["plan", "daily", "--only", "lipstick", "--transfer-from", str(run)]) == 2
+    assert "--transfer-from needs --search" in capsys.readouterr().err
+    assert main(["plan", "daily", "--search", "--only", "lipstick", "--transfer-from",
+                 str(tmp_path)]) == 2
+    assert "holds no trials.jsonl" in capsys.readouterr().err
 
 
 def test_search_note_names_the_types_that_failed_and_the_one_kept():
