@@ -984,6 +984,26 @@ def test_daily_type_search_tries_transfers_after_the_library_kinematically(monke
     assert "holds no trials.jsonl" in capsys.readouterr().err
 
 
+def test_the_eggs_tripod_carried_to_the_lipstick_holds_it(tmp_path):
+    """End to end, the transfer `plan daily --search --transfer-from` found on the opposed
+    thumb: the egg's #14 Tripod adapted kinematically (`plan adapt --from --no-pad`) to the
+    lipstick passes the default protocol, while the library's #14 (pad re-planned) loses it
+    (grasp_library/README.md, "A grasp that holds one object, carried to another"). The
+    lipstick's pass held under all six 1 mm palm shifts, so it is not a knife-edge here."""
+    from dexgrasp.cli import main
+    from dexgrasp.experiments.kinds.common import kinematics_from_config
+    from dexgrasp.grasping.check import check_posture
+    root = Path(__file__).resolve().parents[1]
+    spec = root / "dexgrasp" / "hand" / "data" / "dexlink_opposed_thumb.yaml"
+    src = root / "grasp_library" / "daily_opposed_thumb" / "14_tripod__egg.yaml"
+    assert main(["plan", "adapt", "lipstick", "--from", str(src), "--spec", str(spec),
+                 "--no-pad", "--no-tune", "--out-dir", str(tmp_path)]) == 0
+    res = check_posture(load_posture(tmp_path / "14_tripod__lipstick.yaml"), "dexgrasp",
+                        kin=kinematics_from_config({"hand": {"spec": str(spec)}}))
+    assert res.passed, res.reasons
+    assert res.drift_mm < 5.0
+
+
 def test_search_note_names_the_types_that_failed_and_the_one_kept():
     from dexgrasp.grasping.adapt import search_note
     tried = [{"feix_id": 7, "passed": False, "drift_mm": 500.0},
