@@ -36,6 +36,12 @@ depends on the object's size:
 the digits that close, whether step 4 runs and what the validation judges; the template gives
 only the starting shape (palm orientation, keyframes).
 
+The template need not be a Feix library file: any posture file will do (``plan adapt
+--from``), such as a grasp that holds a similar object. :func:`transfer_templates` picks those
+from an experiment run for ``plan daily --search --transfer-from``, the nearest in size first,
+and the search adapts them with ``pad=False``: the pad planner of step 4 would replace the
+template's grasp with its own.
+
 The result is a raw posture mapping (file units: mm, degrees) that validates like any library
 file; :func:`dexgrasp.grasping.plan.tune_posture` then tunes it in simulation.
 """
