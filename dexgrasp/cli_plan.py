@@ -136,11 +136,10 @@ def plan_adapt(obj, feix_type, from_file, library, out_dir, tune, budget, seed, 
         raise click.UsageError("give the grasp type (--type) or a posture file (--from)")
     if from_file is not None:
         tpl = load_posture(from_file)             # a file error: file:line: field: message
-        if feix_type is not None and feix_grasp(feix_type).id != tpl.feix.id:
-            raise click.BadParameter(
-                f"{from_file} is Feix #{tpl.feix.id} {tpl.feix.name}, not "
-                f"#{feix_grasp(feix_type).id} {feix_grasp(feix_type).name}",
-                param_hint="'--type'")
+        asked = feix_grasp(feix_type) if feix_type is not None else None
+        if asked is not None and asked.id != tpl.feix.id:
+            raise click.BadParameter(f"{from_file} is Feix #{tpl.feix.id} {tpl.feix.name}, "
+                                     f"not #{asked.id} {asked.name}", param_hint="'--type'")
     else:
         tpl = find_posture(feix_type, library)    # id, name or stem: feix_grasp parses it
     typed = None

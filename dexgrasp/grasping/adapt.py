@@ -350,6 +350,27 @@ def _size_distance(a: str, b: str) -> float:
     return float(np.abs(ea - eb).sum())
 
 
+@lru_cache(maxsize=8)
+def _run_passes(trials_path: str, mtime: float) -> tuple[dict, ...]:
+    """The passing trials of a run's ``trials.jsonl`` as ``{"feix_id", "file", "object"}``,
+    each file resolved (:func:`transfer_templates`); read once per file version, not once
+    per object searched."""
+    from dexgrasp.experiments.runner import read_trials
+    from dexgrasp.library.posture import library_dir
+    root = library_dir().parent
+    out = []
+    for t in read_trials(trials_path):
+        m = t.get("metrics") or {}
+        if not t.get("passed") or m.get("object") is None or not m.get("file"):
+            continue
+        f = Path(m["file"])
+        if not f.is_file() and "grasp_library" in f.parts:
+            f = root.joinpath(*f.parts[f.parts.index("grasp_library") + 1:])
+        if f.is_file() and m.get("feix_id") is not None:
+            out.append({"feix_id": int(m["feix_id"]), "file": f, "object": m["object"]})
+    return tuple(out)
+
+
 def transfer_templates(obj: str, type_ids, run_dir, top: int = 2) -> list[dict]:
     """The postures that passed in experiment run ``run_dir`` (its ``trials.jsonl``) whose
     grasp type is one of ``type_ids`` and whose object is another one than ``obj``, the
@@ -358,24 +379,13 @@ def transfer_templates(obj: str, type_ids, run_dir, top: int = 2) -> list[dict]:
     its path from ``grasp_library/`` in this repository (a run made in another checkout);
     a file found in neither is skipped. Each file is read as it is now, which may differ
     from what the run judged."""
-    from dexgrasp.experiments.runner import read_trials
-    from dexgrasp.library.posture import library_dir
-    root = library_dir().parent
-    found: dict[int, list[dict]] = {}
-    for t in read_trials(Path(run_dir) / "trials.jsonl"):
-        m = t.get("metrics") or {}
-        if not t.get("passed") or m.get("object") in (None, obj) or not m.get("file"):
-            continue
-        f = Path(m["file"])
-        if not f.is_file() and "grasp_library" in f.parts:
-            f = root.joinpath(*f.parts[f.parts.index("grasp_library") + 1:])
-        if f.is_file() and m.get("feix_id") in type_ids:
-            found.setdefault(int(m["feix_id"]), []).append(
-                {"feix_id": int(m["feix_id"]), "file": f, "object": m["object"]})
+    path = (Path(run_dir) / "trials.jsonl").resolve()
+    passes = _run_passes(str(path), path.stat().st_mtime if path.exists() else 0.0)
     out = []
     for i in dict.fromkeys(int(i) for i in type_ids):
-        out += sorted(found.get(i, []), key=lambda c: (_size_distance(obj, c["object"]),
-                                                       c["object"]))[:top]
+        mine = [dict(c) for c in passes if c["feix_id"] == i and c["object"] != obj]
+        out += sorted(mine, key=lambda c: (_size_distance(obj, c["object"]),
+                                           c["object"]))[:top]
     return out
 
 
