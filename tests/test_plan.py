@@ -988,7 +988,7 @@ def test_the_eggs_tripod_carried_to_the_lipstick_holds_it(tmp_path):
     """End to end, the transfer `plan daily --search --transfer-from` found on the opposed
     thumb: the egg's #14 Tripod adapted kinematically (`plan adapt --from --no-pad`) to the
     lipstick passes the default protocol, while the library's #14 (pad re-planned) loses it
-    (grasp_library/README.md, "A grasp that holds one object, carried to another"). The
+    (grasp_library/JOURNAL.md, "A grasp that holds one object, carried to another"). The
     lipstick's pass held under all six 1 mm palm shifts, so it is not a knife-edge here."""
     from dexgrasp.cli import main
     from dexgrasp.experiments.kinds.common import kinematics_from_config

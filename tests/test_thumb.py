@@ -317,7 +317,7 @@ def test_side_grasp_lays_the_card_flat_on_the_index_side_and_closes_by_abduction
     # where the least-squares search lands depends on the host's last bits (it starts from
     # seeded samples, but the descent differs): on the AVX2 hosts within 0.3 mm of the 1 mm
     # standoff and 10 deg of facing the card; on the AVX-512 host of 2026-12-21 1.4 / 1.47
-    # mm, 15.2 / 5.1 deg, with 3.2 mm of penetration (grasp_library/README.md, "A third
+    # mm, 15.2 / 5.1 deg, with 3.2 mm of penetration (grasp_library/JOURNAL.md, "A third
     # host: AVX-512")
     assert fit.distance_mm == pytest.approx((1.0, 1.0), abs=0.6), fit
     assert max(fit.normal_deg) < 20.0, fit

@@ -5,7 +5,7 @@ angle past the grasp. Where a digit's joints move its contact point across the o
 surface rather than into it, that squeeze pushes the object sideways: on the opposed-thumb #6
 Prismatic 4 Finger the thumb's three flexion actuators move its pad along the cylinder's
 normal by 0.0 mm per degree, so the thumb pushes dorsally while the fingers push towards the
-wrist, and the cylinder leaves the fingers at release (``grasp_library/README.md``, "A 50 mm
+wrist, and the cylinder leaves the fingers at release (``grasp_library/JOURNAL.md``, "A 50 mm
 sphere for #13"). DexGraspBench and BODex build the squeeze the other way: each contact point
 is moved a set depth along the object's inward normal and the joint targets solved for it.
 

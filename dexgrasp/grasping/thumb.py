@@ -70,7 +70,7 @@ _N_STARTS = 6
 #: [m] a side grasp's clearance for every hand link that is not one of its contacts, from
 #: the object and between the moved digits: PyBullet's digits are multibody links with a 1 mm
 #: collision margin each, so two digits 2 mm apart by python-fcl already touch there
-#: (grasp_library/README.md, "Margins, and what PyBullet adds"); a card held flat against the
+#: (grasp_library/JOURNAL.md, "Margins, and what PyBullet adds"); a card held flat against the
 #: index's side lies within a millimetre of every index phalanx, and a pad grasp's allowance
 #: (penetration up to 0.5 mm) let the planned lateral pinch press the card with its proximal
 #: phalanx (202 N) and the index into the curled middle finger before it closed
@@ -439,7 +439,7 @@ def _tip_closing(kin, A, tip_digits, dome, tm, digits, R_po) -> dict:
     The abduction is left out: a tip that meets the object across its digit's flexion plane
     (the thumb's, in this hand's tip pinch) then holds still while the other tip presses the
     object onto it; squeezing with the thumb's abduction servo as well lost the 20 mm sphere
-    in every tip pinch tried (`grasp_library/README.md`, "A ninth pass")."""
+    in every tip pinch tried (`grasp_library/JOURNAL.md`, "A ninth pass")."""
     out = {}
     dirs = {d: u for d, (_, u, _, _) in zip(digits, tm, strict=True)}
     for d in tip_digits:

@@ -54,7 +54,7 @@ class WorldConfig:
         (:func:`dexgrasp.hand.geometry.link_contact_meshes`), whose contact surface is the
         true body (the ``exact`` protocol). The library was tuned with 0; with 1e-3 13 of the
         opposed-thumb variant's 23 passes and 5 of the built-in hand's 9 fail
-        (grasp_library/README.md, "The 1 mm Bullet margin on the phalanges").
+        (grasp_library/JOURNAL.md, "The 1 mm Bullet margin on the phalanges").
     self_collision: non-adjacent hand links collide with each other (the fcl checker's
         pairs). A motor-level experiment in free motion may switch it off by a named override.
     """

@@ -2,7 +2,7 @@
 # mount and abduction axis from the opposition design search (`dexgrasp design thumb-mount`);
 # every other number is the built-in one. Use it with `dexgrasp hand --spec FILE ...`.
 # The grasp library is written for the built-in thumb; postures for this one need re-planning
-# (`dexgrasp plan thumb`, grasp_library/README.md). grasp_library/feix_opposed_thumb holds the
+# (`dexgrasp plan thumb`; grasp_library/JOURNAL.md, "Another hand"). grasp_library/feix_opposed_thumb holds the
 # 33 Feix types re-planned for it (experiments/feix_opposed_thumb.yaml).
 #
 #
