@@ -103,3 +103,34 @@ def test_22_parallel_extension_needs_its_fingers_extended(tmp_path):
     f.write_text(src.replace("min_digits: 4, extended: true}", "min_digits: 4}"))
     errs = [str(e) for e in validate_file(f)]
     assert len(errs) == 1 and "VF2 is an extended finger" in errs[0], errs
+
+
+def test_adapting_keeps_an_extended_fingers_pip_where_the_template_has_it(variant, monkeypatch):
+    """`plan adapt`'s closing walks each contact digit from pre-shape to grasp until it
+    touches; an extended finger reaches by its MCP alone and its PIP keeps the template's
+    grasp and squeeze targets. Found on 2026-12-24: #22 from the sticky notes onto the
+    smartphone had closed the fingers' PIPs with the MCPs (20-21 deg, past the rule's
+    EXTENDED_PIP_MAX_DEG) and failed the type. Control: with the rule's PIP set emptied the
+    same adaptation moves them."""
+    import yaml
+
+    from dexgrasp.grasping.adapt import adapt_posture
+    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    tpl = ROOT / "grasp_library" / "daily_opposed_thumb" / \
+        "22_parallel_extension__sticky_notes.yaml"
+    src = yaml.safe_load(tpl.read_text())
+    pips = [f"{f}_pip" for f in ("index", "middle", "ring", "little")]
+
+    def stages(data):
+        eff = effective_actuators(data["keyframes"])
+        kfs = data["keyframes"]
+        return [{k: eff[last_stage(kfs, s)][k] for k in pips} for s in ("grasp", "squeeze")]
+
+    out = adapt_posture(tpl, "smartphone", kin=variant, pad=False)
+    for got, want in zip(stages(out), stages(src), strict=True):
+        assert got == pytest.approx(want, abs=0.01)
+    import dexgrasp.grasping.plan as plan  # a #22 file without `extended` is an input error
+    monkeypatch.setattr(plan, "_straight_pips", lambda data: set())
+    free = adapt_posture(tpl, "smartphone", kin=variant, pad=False)
+    moved = [abs(g[k] - w[k]) for g, w in zip(stages(free), stages(src), strict=True) for k in pips]
+    assert max(moved) > 1.0, moved

@@ -18,8 +18,12 @@ depends on the object's size:
    ``s_max``, within the actuator limits) until one of its links comes within ``touch_mm`` of
    the object (python-fcl signed distance against the object's convex parts); that ``s`` is the
    digit's grasp target. A digit that never touches stops at ``s_max``. Digits the template
-   does not name keep its values.
-3. **Squeeze.** ``squeeze_deg`` past the grasp target along each digit's closing direction.
+   does not name keep its values. The PIP of a finger whose contact group says ``extended:
+   true`` (#17's index, #22's fingers) keeps the template's grasp target: the finger reaches
+   by its MCP alone, since a PIP closed round the object fails the grasp type (the
+   ``extended`` rule; ``plan tune`` leaves such a PIP alone too).
+3. **Squeeze.** ``squeeze_deg`` past the grasp target along each digit's closing direction;
+   an extended finger's PIP takes the template's squeeze target.
 4. **Pad types re-planned.** For a pad-opposition type (``feix.opposition: pad``) the closing
    of step 2 keeps the template's path, which on a new object often ends with the pads
    nowhere near it (a digit driven to its limits, "never touched"). With ``pad`` on (default:
@@ -169,7 +173,7 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     contacts, which decide the digits that close and which the validation judges); the
     template then gives only the starting shape: palm orientation and keyframes."""
     from dexgrasp.collision.self_collision import HandCollision
-    from dexgrasp.grasping.plan import effective_actuators, last_stage
+    from dexgrasp.grasping.plan import _straight_pips, effective_actuators, last_stage
     from dexgrasp.kinematics import HandKinematics
     from dexgrasp.library.posture import actuator_limits_deg, load_posture
     template = load_posture(template_path)
@@ -197,6 +201,8 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     eff = effective_actuators(data["keyframes"])
     gi = last_stage(data["keyframes"], "grasp")
     a_pre, a_g = eff[0], eff[gi]
+    a_sq = eff[last_stage(data["keyframes"], "squeeze")]
+    straight = _straight_pips(data)   # extended fingers: their PIPs keep the template's
     links = list(hc.links)
 
     def poses(a_deg: dict, T_palm) -> dict:
@@ -224,12 +230,15 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
         for s in np.arange(0.0, s_max + 1e-9, 0.04):
             trial = dict(grasp)
             for k in acts:
-                trial[k] = float(np.clip(a_pre[k] + s * (a_g[k] - a_pre[k]), *lim[k]))
+                if k not in straight:
+                    trial[k] = float(np.clip(a_pre[k] + s * (a_g[k] - a_pre[k]), *lim[k]))
             if clearance(trial, T, dlinks) <= touch_mm * 1e-3:
                 reached = s
                 break
         for k in acts:
-            grasp[k] = round(float(np.clip(a_pre[k] + reached * (a_g[k] - a_pre[k]), *lim[k])), 2)
+            if k not in straight:
+                grasp[k] = round(float(np.clip(a_pre[k] + reached * (a_g[k] - a_pre[k]),
+                                               *lim[k])), 2)
         closed[d] = round(float(reached), 2)
 
     out = copy.deepcopy(data)
@@ -243,7 +252,9 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     for d in digits:
         for k in _DIGIT_ACTS[d]:
             sign = np.sign(a_g[k] - a_pre[k])
-            if sign:
+            if k in straight:                  # as straight as the template squeezes it
+                squeeze[k] = round(float(a_sq[k]), 2)
+            elif sign:
                 squeeze[k] = round(float(np.clip(grasp[k] + sign * squeeze_deg, *lim[k])), 2)
     si = last_stage(kfs, "squeeze")
     kfs[si]["actuators_deg"] = squeeze
