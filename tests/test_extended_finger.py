@@ -130,7 +130,7 @@ def test_adapting_keeps_an_extended_fingers_pip_where_the_template_has_it(varian
     for got, want in zip(stages(out), stages(src), strict=True):
         assert got == pytest.approx(want, abs=0.01)
     import dexgrasp.grasping.plan as plan  # a #22 file without `extended` is an input error
-    monkeypatch.setattr(plan, "_straight_pips", lambda data: set())
+    monkeypatch.setattr(plan, "straight_pips", lambda data: set())
     free = adapt_posture(tpl, "smartphone", kin=variant, pad=False)
     moved = [abs(g[k] - w[k]) for g, w in zip(stages(free), stages(src), strict=True) for k in pips]
     assert max(moved) > 1.0, moved

@@ -173,7 +173,7 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     contacts, which decide the digits that close and which the validation judges); the
     template then gives only the starting shape: palm orientation and keyframes."""
     from dexgrasp.collision.self_collision import HandCollision
-    from dexgrasp.grasping.plan import _straight_pips, effective_actuators, last_stage
+    from dexgrasp.grasping.plan import effective_actuators, last_stage, straight_pips
     from dexgrasp.kinematics import HandKinematics
     from dexgrasp.library.posture import actuator_limits_deg, load_posture
     template = load_posture(template_path)
@@ -202,7 +202,7 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     gi = last_stage(data["keyframes"], "grasp")
     a_pre, a_g = eff[0], eff[gi]
     a_sq = eff[last_stage(data["keyframes"], "squeeze")]
-    straight = _straight_pips(data)   # extended fingers: their PIPs keep the template's
+    straight = straight_pips(data)   # extended fingers: their PIPs keep the template's
     links = list(hc.links)
 
     def poses(a_deg: dict, T_palm) -> dict:
@@ -224,21 +224,18 @@ def adapt_posture(template_path, obj: str, *, touch_mm: float = 0.3, s_max: floa
     grasp = dict(a_g)
     closed = {}
     for d in digits:
-        acts = _DIGIT_ACTS[d]
+        acts = [k for k in _DIGIT_ACTS[d] if k not in straight]   # what closes the digit
         dlinks = [ln for ln in links if ln.startswith(d + "_")]
         reached = s_max
         for s in np.arange(0.0, s_max + 1e-9, 0.04):
             trial = dict(grasp)
             for k in acts:
-                if k not in straight:
-                    trial[k] = float(np.clip(a_pre[k] + s * (a_g[k] - a_pre[k]), *lim[k]))
+                trial[k] = float(np.clip(a_pre[k] + s * (a_g[k] - a_pre[k]), *lim[k]))
             if clearance(trial, T, dlinks) <= touch_mm * 1e-3:
                 reached = s
                 break
         for k in acts:
-            if k not in straight:
-                grasp[k] = round(float(np.clip(a_pre[k] + reached * (a_g[k] - a_pre[k]),
-                                               *lim[k])), 2)
+            grasp[k] = round(float(np.clip(a_pre[k] + reached * (a_g[k] - a_pre[k]), *lim[k])), 2)
         closed[d] = round(float(reached), 2)
 
     out = copy.deepcopy(data)

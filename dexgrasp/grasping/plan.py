@@ -203,7 +203,7 @@ def last_stage(keyframes, stage: str) -> int:
     return len(stages) - 1 - stages[::-1].index(stage)
 
 
-def _straight_pips(data) -> set[str]:
+def straight_pips(data) -> set[str]:
     """The PIP actuators of raw posture ``data``'s extended fingers (``extended: true``,
     #17's index), which the search leaves where the file has them: a squeeze or reach that
     curls such a finger round the object fails the grasp type."""
@@ -217,7 +217,7 @@ def _closing_dirs(data) -> dict[str, float]:
     g = eff[last_stage(data["keyframes"], "grasp")]
     s = eff[last_stage(data["keyframes"], "squeeze")]
     digits = {ln.split("_")[0] for grp in data["expected_contacts"] for ln in grp["links"]}
-    straight = _straight_pips(data)
+    straight = straight_pips(data)
     out = {}
     for n in ACTUATOR_NAMES:
         d = s[n] - g[n]
@@ -415,7 +415,7 @@ def _reach(out: dict, cand: Candidate) -> None:
     lim = actuator_limits_deg()
     gi = last_stage(out["keyframes"], "grasp")
     eff = effective_actuators(out["keyframes"])
-    straight = _straight_pips(out)
+    straight = straight_pips(out)
     names = [n for d in cand.reach_digits for n in _FLEX.get(d, ()) if n not in straight]
     for kf, e in list(zip(out["keyframes"], eff, strict=True))[gi:]:
         for n in names:
