@@ -138,8 +138,10 @@ def _check(path):
 
 def test_sticky_notes_pass_torque_limited_and_fail_without_the_limits(tmp_path):
     """The shipped #22 file passes; the same file with its ``torque_limits_nm`` removed (the
-    squeeze's angle targets unchanged) presses each fingertip several times harder and fails:
-    the limit, not the angles, is what holds it."""
+    squeeze's angle targets unchanged) presses the fingertips more than twice as hard in all and
+    fails: the limit, not the angles, is what holds it. (Summed over the four fingers, because
+    which finger ends lightest differs from host to host: on one the free index pressed
+    several times harder, on another 0.3 N while the other three pressed 3.5 times harder.)"""
     limited = _check(STICKY)
     assert limited.passed, limited.reasons
     lines = STICKY.read_text().splitlines()
@@ -150,7 +152,8 @@ def test_sticky_notes_pass_torque_limited_and_fail_without_the_limits(tmp_path):
     free = _check(f)
     assert not free.passed
     sq_l, sq_f = limited.squeeze_contact_links, free.squeeze_contact_links
-    assert sq_f["index_distal"] > 2.5 * sq_l["index_distal"]
+    tips = [f"{d}_distal" for d in ("index", "middle", "ring", "little")]
+    assert sum(sq_f.get(t, 0.0) for t in tips) > 2.0 * sum(sq_l[t] for t in tips)
 
 
 def test_library_show_lists_a_files_torque_limits_under_its_keyframe():
