@@ -311,14 +311,17 @@ def test_side_grasp_lays_the_card_flat_on_the_index_side_and_closes_by_abduction
     from dexgrasp.library.posture import hand_pose_matrix
     opposed = kinematics_from_config({"hand": {"spec": str(OPPOSED_SPEC)}})
     data = yaml.safe_load(LATERAL.read_text())
-    new, fit = synthesize_pad_grasp(data, opposed, n_starts=2,
+    # the CLI's 12 seeded starts, not fewer: with 2 (or 8) the AVX-512 host of 2026-12-25
+    # found no side pinch within 3 mm of collision-free (gap 0.48), with 6 and 12 it did
+    new, fit = synthesize_pad_grasp(data, opposed, n_starts=12,
                                     sides={"index": ("index_middle", "radial")})
     assert fit.digits == ("thumb", "index")
     # where the least-squares search lands depends on the host's last bits (it starts from
     # seeded samples, but the descent differs): on the AVX2 hosts within 0.3 mm of the 1 mm
     # standoff and 10 deg of facing the card; on the AVX-512 host of 2026-12-21 1.4 / 1.47
     # mm, 15.2 / 5.1 deg, with 3.2 mm of penetration (grasp_library/JOURNAL.md, "A third
-    # host: AVX-512")
+    # host: AVX-512"); on that of 2026-12-25 (12 starts) 0.97 / 0.96 mm, 9.5 / 5.8 deg, gap
+    # 0.10, with 1.3 mm of margin violation
     assert fit.distance_mm == pytest.approx((1.0, 1.0), abs=0.6), fit
     assert max(fit.normal_deg) < 20.0, fit
     assert fit.opposition_gap < 0.2

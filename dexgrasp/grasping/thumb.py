@@ -77,6 +77,12 @@ _N_STARTS = 6
 SIDE_CLEAR_M = 2.0e-3
 _SIDE_PEN_W = 10 * _PEN_W
 _N_REPAIR = 3
+#: [mm] beyond the standoff: the pads of a colliding pad-grasp solution this near the surface
+#: are worth solving again with the heavier penalty when no solution is collision-free
+_NEAR_MM = 1.5
+#: [m] penetration beyond _ALLOW_M (summed over links) that a solution may keep when none is
+#: collision-free: 0.5 + 0.25 mm stays inside the validator's 1 mm
+_PEN_TOL_M = 0.25e-3
 
 
 class ThumbFit(NamedTuple):
@@ -856,13 +862,23 @@ def synthesize_pad_grasp(data: dict, kin, hc=None, *, standoff_mm: float = 1.0,
     for c in sorted((c for c in cands if c[1] <= 0 and c[6] > _GAP_OK),
                     key=lambda c: c[0])[:_N_OPPOSE]:
         resolve(c, _OPPOSE_W)
-    if sides and not any(c[1] <= 0 for c in cands):
-        # a side grasp's margins (SIDE_CLEAR_M) compete with its contacts at the pad
-        # penalty's weight, which leaves every solution a fraction of a millimetre short:
-        # the nearest ones are solved again with the margins weighing ten times as much
-        for c in sorted((c for c in cands if c[0] < 1.0), key=lambda c: c[1])[:_N_REPAIR]:
+    if not any(c[1] <= 0 for c in cands):
+        # the contacts compete with the penetration penalty at its weight, which can leave
+        # every solution short of collision-free (a side grasp's margins, SIDE_CLEAR_M, by a
+        # fraction of a millimetre; a pad pinch where the descent from the starts lands on
+        # the other side of the object's edge, as it does on some hosts' floating point):
+        # the least colliding ones are solved again with the penalty weighing ten times as much
+        near = [c for c in cands if (c[0] < 1.0 if sides else
+                                     max(c[3]) < standoff_mm + _NEAR_MM)]
+        for c in sorted(near, key=lambda c: c[1])[:_N_REPAIR]:
             resolve(c, w_pen=_SIDE_PEN_W)
+        if not sides:   # and pulled towards opposition as the free ones are (above)
+            for c in sorted((c for c in cands if c[1] <= _PEN_TOL_M and c[6] > _GAP_OK),
+                            key=lambda c: c[0])[:_N_OPPOSE]:
+                resolve(c, _OPPOSE_W, w_pen=_SIDE_PEN_W)
     free = [c for c in cands if c[1] <= 0]
+    if not free:    # nearly free: within the validator's 1 mm with the allowance
+        free = [c for c in cands if c[1] <= _PEN_TOL_M]
     cost, pen, x, ds, ns, others, gap = (min(free, key=lambda c: c[0]) if free else
                                          min(cands, key=lambda c: (c[1], c[0])))
     pose_others(others)
